@@ -1,0 +1,44 @@
+# machdyn — the two commands a new user needs: `make reproduce` and `make test`.
+# Both create .venv from environment.txt when it is missing (Python 3.11, no virtualenv needed).
+PYTHON ?= python3.11
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+JOBS   ?= 2
+
+.PHONY: reproduce test validate bench venv freeze clean help
+
+help:
+	@echo "make reproduce   regenerate every figure and figures/report.json + REPORT.md"
+	@echo "make test        full test suite, including nbval over every notebook"
+	@echo "make validate    slow validations (tests marked slow)"
+	@echo "make bench       benchmarks/ (compiled kernel vs references, ratios)"
+
+venv: $(STAMP)
+
+$(STAMP): environment.txt pyproject.toml
+	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -r environment.txt
+	$(PY) -m ipykernel install --sys-prefix --name python3 --display-name "Python 3 (machdyn)" >/dev/null
+	@touch $(STAMP)
+
+reproduce: $(STAMP)
+	$(PY) -m machdyn reproduce --jobs $(JOBS)
+
+test: $(STAMP)
+	MPLBACKEND=Agg $(PY) -m pytest -q -m "not slow" tests
+	MPLBACKEND=Agg $(PY) -m pytest -q --nbval-lax -p no:cacheprovider notebooks
+
+validate: $(STAMP)
+	MPLBACKEND=Agg $(PY) -m pytest -q -m slow tests
+
+bench: $(STAMP)
+	$(PY) benchmarks/run_all.py
+
+freeze: $(STAMP)
+	$(PY) -m pip freeze --exclude-editable | grep -vi '^machdyn' > /tmp/machdyn-freeze.txt
+	{ head -2 environment.txt; cat /tmp/machdyn-freeze.txt; echo "-e ."; } > environment.txt
+
+clean:
+	rm -rf build .pytest_cache

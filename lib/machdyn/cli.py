@@ -1,0 +1,153 @@
+"""Command line: ``python -m machdyn <command> --help``.
+
+Commands
+--------
+reproduce   run the notebooks (papermill) and rebuild figures/report.json + REPORT.md
+report      validate figures/report.json against its schema and re-render REPORT.md
+check       validate a params table, model file, run file or recording, and say what it holds
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from .errors import MachdynInputError
+
+__all__ = ["main", "build_parser"]
+
+
+def _cmd_reproduce(args) -> int:
+    from .runner import discover, reproduce
+
+    if args.list:
+        for stem in discover(only=args.only):
+            print(stem)
+        return 0
+    code, outcomes = reproduce(only=args.only, fast=args.fast, jobs=args.jobs,
+                               progress=not args.no_progress)
+    for o in outcomes:
+        status = "ok    " if o.ok else "FAILED"
+        print(f"{status} {o.stem:45s} {o.seconds:7.1f} s  {len(o.rows)} rows")
+        if not o.ok:
+            print("       " + (o.error or "").replace("\n", "\n       "), file=sys.stderr)
+    print("report: figures/report.json, figures/REPORT.md")
+    return code
+
+
+def _cmd_report(args) -> int:
+    from . import report
+    from .paths import resolve
+
+    path = resolve(args.path)
+    rep = report.load_report(path)
+    if rep is None:
+        raise MachdynInputError("no report yet", file=path, fix="run `make reproduce` first")
+    if not args.validate_only:
+        report.write_report(rep["rows"], path.parent)
+    counts = {v: sum(r["verdict"] == v for r in rep["rows"]) for v in report.VERDICTS}
+    print(f"{path}: valid; {len(rep['rows'])} rows: " +
+          ", ".join(f"{v} {n}" for v, n in counts.items()))
+    return 0
+
+
+def _cmd_check(args) -> int:
+    path = Path(args.path)
+    suffix = path.suffix.lower()
+    if suffix in {".csv", ".npz", ".mat", ".wav"}:
+        from .io import load_recording
+
+        rec = load_recording(path)
+        print(f"{path}: recording, {len(rec.time_s)} samples at {rec.fs_hz:g} Hz, "
+              f"synthetic={rec.synthetic}")
+        for ch in rec.channels.values():
+            print(f"  {ch.name}: {ch.quantity} [{ch.unit}] dof={ch.dof} role={ch.role}")
+        return 0
+    from .params import load_yaml
+
+    data = load_yaml(path)
+    if isinstance(data, dict) and "parameters" in data and "notebook" in data:
+        from .runner import _load_run_file
+
+        _load_run_file(path)
+        print(f"{path}: run file for {data['notebook']}: {sorted(data['parameters'])}")
+    elif isinstance(data, dict) and "values" in data:
+        from .params import load_table
+
+        table = load_table(path)
+        print(f"{path}: params table, {len(table)} values (SI)")
+        for key in table:
+            print(f"  {key} = {table[key]!r}")
+    else:
+        from .models import load_model
+
+        model = load_model(path)
+        print(f"{path}: model '{getattr(model, 'name', '?')}'")
+        print(model.summary() if hasattr(model, "summary") else model)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argparse tree of ``python -m machdyn``."""
+    p = argparse.ArgumentParser(
+        prog="python -m machdyn",
+        description="machdyn — reproducible workbook for machine dynamics and condition "
+                    "monitoring. Regenerates the figures and tables of three papers and "
+                    "checks them against the papers' numbers.",
+        epilog="Start with `make reproduce` (all figures + report) or `make test`.")
+    p.add_argument("--version", action="version", version=_version())
+    sub = p.add_subparsers(dest="command", metavar="<command>")
+
+    r = sub.add_parser(
+        "reproduce", help="run notebooks and rebuild figures/report.json + REPORT.md",
+        description="Execute notebooks with papermill using params/runs/<notebook>.yaml. "
+                    "Executed copies go to build/notebooks/ (sources are never overwritten); "
+                    "figures land in figures/<notebook>/; report rows of notebooks not run "
+                    "are kept. A failing notebook is reported (notebook, cell, error) with "
+                    "verdict 'failed', the others still run, and the exit code is 1.",
+        epilog="examples:\n  python -m machdyn reproduce --jobs 2\n"
+               "  python -m machdyn reproduce --only 'dalpiaz1992_fig0*' --fast",
+        formatter_class=argparse.RawDescriptionHelpFormatter)
+    r.add_argument("--only", metavar="GLOB", help="run only notebooks whose stem matches GLOB")
+    r.add_argument("--fast", action="store_true",
+                   help="inject fast=True: CI-sized runs (fewer averages, seeds, cycles)")
+    r.add_argument("--jobs", type=int, default=1, metavar="N",
+                   help="notebooks run in N parallel processes (default 1)")
+    r.add_argument("--list", action="store_true", help="list the notebooks and exit")
+    r.add_argument("--no-progress", action="store_true", help="no progress bar")
+    r.set_defaults(func=_cmd_reproduce)
+
+    rp = sub.add_parser("report", help="validate and re-render the reproduction report",
+                        description="Validate figures/report.json against "
+                                    "docs/report.schema.json and re-render figures/REPORT.md.")
+    rp.add_argument("path", nargs="?", default="figures/report.json",
+                    help="report file (default figures/report.json)")
+    rp.add_argument("--validate-only", action="store_true", help="do not re-render REPORT.md")
+    rp.set_defaults(func=_cmd_report)
+
+    c = sub.add_parser("check", help="validate a params/model/run file or a recording",
+                       description="Load a file the way machdyn does and print what it holds; "
+                                   "bad input gives one clear error naming file, field and fix.")
+    c.add_argument("path", help="a YAML file in params/ or a recording (.csv/.npz/.mat/.wav)")
+    c.set_defaults(func=_cmd_check)
+    return p
+
+
+def _version() -> str:
+    from . import __version__
+
+    return f"machdyn {__version__}"
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point; returns the exit code (2 for bad input, with the error on stderr)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 0
+    try:
+        return int(args.func(args) or 0)
+    except MachdynInputError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2

@@ -1,0 +1,102 @@
+"""The reproduction report: verdict rules, row checks, merge, schema, rendering."""
+import json
+
+import jsonschema
+import pytest
+
+from machdyn import report
+from machdyn.errors import MachdynInputError
+from machdyn.paths import repo_root
+
+
+def _prov():
+    return {"git_commit": "abc", "params_sha256": {"params/x.yaml": "0" * 64}, "seed": 3,
+            "packages": {"numpy": "2"}, "fast": True, "run_file": None,
+            "executed_notebook": None}
+
+
+def _row(nb="nb_a", quantity="q", verdict="reproduced", **kw):
+    r = report.make_row(paper="dalpiaz1992", item="Fig. 3", quantity=quantity,
+                        paper_value=kw.pop("paper_value", 0.27),
+                        reproduced_value=kw.pop("reproduced_value", 0.27), unit="(m/s²)²/Hz",
+                        tolerance={"rel": 0.3}, verdict=verdict, reason=kw.pop("reason", "x"))
+    return dict(r, notebook=nb, provenance=_prov())
+
+
+@pytest.mark.parametrize("paper,ours,tol,expected", [
+    (0.27, 0.27 * 1.29, {"rel": 0.3}, "reproduced"),      # inside +30 %
+    (0.27, 0.27 * 1.31, {"rel": 0.3}, "not_reproduced"),  # just outside +30 %
+    (0.27, 0.27 * 0.71, {"rel": 0.3}, "reproduced"),      # inside -30 %
+    ([135.0, 145.0], 150.0, {"rel": 0.1}, "reproduced"),  # range widened to 121.5-159.5
+    ([135.0, 145.0], 160.0, {"rel": 0.1}, "not_reproduced"),
+    ([135.0, 145.0], [150.0, 170.0], {"rel": 0.1}, "partly"),  # overlaps, not inside
+    (10.0, 12.5, {"abs": 2.0}, "not_reproduced"),
+    (10.0, 11.5, {"abs": 2.0}, "reproduced"),
+])
+def test_judge_boundaries(paper, ours, tol, expected):
+    assert report.judge(paper, ours, tol) == expected
+
+
+def test_make_row_rejects_bad_fields():
+    with pytest.raises(MachdynInputError, match="unknown paper 'dalpiaz'") as e:
+        report.make_row(paper="dalpiaz", item="x", quantity="q", verdict="reproduced")
+    assert "Fix: use one of dalpiaz1992" in str(e.value)
+    with pytest.raises(MachdynInputError, match="without a reason"):
+        report.make_row(paper="machdyn", item="x", quantity="q", verdict="partly")
+    with pytest.raises(MachdynInputError, match="reproduced_value is nan"):
+        report.make_row(paper="machdyn", item="x", quantity="q", reproduced_value=float("nan"),
+                        verdict="reproduced")
+    with pytest.raises(MachdynInputError, match="tolerance"):
+        report.make_row(paper="machdyn", item="x", quantity="q", verdict="reproduced",
+                        tolerance={"percent": 3})
+
+
+def test_merge_keeps_other_notebooks_and_order():
+    old = [_row("a", "1"), _row("b", "2"), _row("a", "3"), _row("c", "4")]
+    new = [_row("a", "new")]
+    merged = report.merge_rows(old, new, ["a"])
+    assert [(r["notebook"], r["quantity"]) for r in merged] == [("a", "new"), ("b", "2"),
+                                                                 ("c", "4")]
+    appended = report.merge_rows(old, [_row("d", "5")], ["d"])
+    assert appended[-1]["notebook"] == "d" and len(appended) == 5
+
+
+def test_schema_is_valid_and_enforced(tmp_path):
+    schema = json.loads((repo_root() / "docs" / "report.schema.json").read_text())
+    jsonschema.Draft202012Validator.check_schema(schema)
+    rep = report.write_report([_row()], tmp_path)
+    assert (tmp_path / "REPORT.md").read_text().count("✅ reproduced") >= 1
+    report.validate_report(json.loads((tmp_path / "report.json").read_text()))
+    bad = dict(rep)
+    bad["rows"] = [dict(rep["rows"][0], verdict="maybe")]
+    with pytest.raises(MachdynInputError, match="rows/0/verdict"):
+        report.validate_report(bad)
+    bad["rows"] = [dict(rep["rows"][0], paper_value=[1.0, 2.0, 3.0])]
+    with pytest.raises(MachdynInputError, match="rows/0/paper_value"):
+        report.validate_report(bad)
+    missing = dict(rep["rows"][0])
+    del missing["provenance"]
+    with pytest.raises(MachdynInputError, match="provenance"):
+        report.validate_report(dict(rep, rows=[missing]))
+
+
+def test_write_rows_round_trip_and_hashes(tmp_path):
+    params = tmp_path / "p.yaml"
+    params.write_text("a: 1\n")
+    rows = [report.make_row(paper="machdyn", item="demo", quantity="q", verdict="reproduced")]
+    report.write_rows(tmp_path, rows, seed=7, params_files=[params])
+    got = report.read_rows(tmp_path)
+    import hashlib
+    assert got["seed"] == 7
+    assert list(got["params_sha256"].values()) == [hashlib.sha256(b"a: 1\n").hexdigest()]
+    with pytest.raises(MachdynInputError, match="wrote no report rows"):
+        report.read_rows(tmp_path / "nothing")
+
+
+def test_markdown_renders_ranges_and_failed():
+    rows = [_row(paper_value=[135.0, 145.0], reproduced_value=[130.0, 150.0]),
+            _row("b", verdict="failed", reason="notebook b failed in cell 4")]
+    md = report.render_markdown({"generated_utc": "2026-01-01T00:00:00Z",
+                                 "machdyn_version": "0", "rows": rows})
+    assert "135 – 145" in md and "130 – 150" in md
+    assert "💥 failed" in md and "cell 4" in md
