@@ -93,9 +93,9 @@ def test_runner_injects_parameters_and_isolates_failures(scratch_repo):
 def test_runner_rejects_bad_run_files(scratch_repo):
     runs = scratch_repo / "params" / "runs"
     (runs / "good_nb.yaml").write_text("notebook: good_nb.ipynb\nparameter: {}\n")
-    with pytest.raises(MachdynInputError, match="unknown key") as e:
+    with pytest.raises(MachdynInputError, match="unknown top-level key 'parameter'") as e:
         runner._load_run_file(runs / "good_nb.yaml")
-    assert "good_nb.yaml" in str(e.value) and "Fix: allowed keys" in str(e.value)
+    assert "good_nb.yaml" in str(e.value) and "did you mean 'parameters'" in str(e.value)
     (runs / "orphan.yaml").write_text("notebook: orphan.ipynb\nparameters: {}\n")
     with pytest.raises(MachdynInputError, match="run file without notebook"):
         runner.discover(scratch_repo)

@@ -37,7 +37,6 @@ RUNS_DIR = Path("params") / "runs"
 NOTEBOOK_DIR = Path("notebooks")
 BUILD_DIR = Path("build") / "notebooks"
 FIGURES_DIR = Path("figures")
-RUN_FILE_KEYS = {"notebook", "description", "paper", "item", "parameters"}
 
 
 @dataclass
@@ -52,29 +51,9 @@ class NotebookOutcome:
 
 
 def _load_run_file(path: Path) -> dict:
-    from .params import load_yaml
+    from .params import load_run_file
 
-    data = load_yaml(path)
-    if not isinstance(data, dict):
-        raise MachdynInputError("a run file must be a mapping", file=path,
-                                fix="see machdyn.runner's docstring for the format")
-    unknown = set(data) - RUN_FILE_KEYS
-    if unknown:
-        raise MachdynInputError(f"unknown key(s) {sorted(unknown)}", file=path,
-                                field=sorted(unknown)[0],
-                                fix=f"allowed keys: {', '.join(sorted(RUN_FILE_KEYS))}")
-    for key in ("notebook", "parameters"):
-        if key not in data:
-            raise MachdynInputError(f"missing key '{key}'", file=path, field=key,
-                                    fix="see machdyn.runner's docstring for the format")
-    if not isinstance(data["parameters"], dict):
-        raise MachdynInputError("'parameters' must be a mapping", file=path,
-                                field="parameters", fix="indent the parameter names under it")
-    if Path(data["notebook"]).stem != path.stem:
-        raise MachdynInputError(
-            f"run file names notebook '{data['notebook']}'", file=path, field="notebook",
-            fix=f"a run file is named after its notebook: use '{path.stem}.ipynb'")
-    return data
+    return load_run_file(path)
 
 
 def discover(root: Path | None = None, only: str | None = None) -> list[str]:
