@@ -18,7 +18,6 @@ venv: $(STAMP)
 
 $(STAMP): environment.txt pyproject.toml
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -r environment.txt
 	$(PY) -m ipykernel install --sys-prefix --name python3 --display-name "Python 3 (machdyn)" >/dev/null
 	@touch $(STAMP)
