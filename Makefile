@@ -1,6 +1,6 @@
 # machdyn — the two commands a new user needs: `make reproduce` and `make test`.
 # Both create .venv from environment.txt when it is missing (Python 3.11, no virtualenv needed).
-PYTHON ?= python3.11
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
