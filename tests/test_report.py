@@ -100,3 +100,14 @@ def test_markdown_renders_ranges_and_failed():
                                  "machdyn_version": "0", "rows": rows})
     assert "135 – 145" in md and "130 – 150" in md
     assert "💥 failed" in md and "cell 4" in md
+
+
+def test_figure_paths_are_repo_relative_and_idempotent(tmp_path, monkeypatch):
+    # Notebooks run with cwd=notebooks/: a row built twice must keep 'figures/...'.
+    root = repo_root()
+    monkeypatch.chdir(root / "notebooks")
+    row = report.make_row(paper="machdyn", item="d", quantity="q", verdict="reproduced",
+                          figure=root / "figures" / "x" / "a.png")
+    assert row["figure"] == "figures/x/a.png"
+    again = report.make_row(**{k: row[k] for k in report._ROW_KEYS})
+    assert again["figure"] == "figures/x/a.png"

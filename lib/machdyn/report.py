@@ -142,7 +142,10 @@ def make_row(*, paper: str, item: str, quantity: str, paper_value=None,
 
 
 def _repo_relative(p: str | os.PathLike) -> str:
+    """Absolute paths under the repo become repo-relative; relative paths already are."""
     path = Path(p)
+    if not path.is_absolute():
+        return path.as_posix()
     try:
         return path.resolve().relative_to(repo_root()).as_posix()
     except ValueError:
