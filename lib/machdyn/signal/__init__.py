@@ -1,0 +1,15 @@
+"""machdyn.signal — signal processing for condition monitoring (knows nothing of models).
+
+Spectra and PSD (:mod:`._spectrum`), time-synchronous averaging (:mod:`._tsa`),
+amplitude statistics (:mod:`._stats`), envelope analysis (:mod:`._envelope`); FRF,
+filter functions, wavelets and rotating-machine helpers in the other private modules.
+Public names are re-exported here.
+"""
+from ._spectrum import *  # noqa: F401,F403
+from ._tsa import *  # noqa: F401,F403
+from ._stats import *  # noqa: F401,F403
+from ._envelope import *  # noqa: F401,F403
+from ._frf import *  # noqa: F401,F403
+from ._filter_function import *  # noqa: F401,F403
+from ._wavelet import *  # noqa: F401,F403
+from ._rotating import *  # noqa: F401,F403
