@@ -49,6 +49,26 @@ def new_figure(nrows: int = 1, ncols: int = 1, *, figsize=(8.0, 4.5), **kwargs):
     return fig, axes
 
 
+#: Artists with more elements than this are rasterised inside the SVG (vector text and axes
+#: stay vector); a scalogram as 400 x 20 000 vector quads would make a 75 MB SVG.
+_DENSE_ELEMENTS = 20_000
+
+
+def _rasterize_dense_artists(fig) -> None:
+    from matplotlib.collections import Collection, QuadMesh
+    from matplotlib.image import AxesImage
+    from matplotlib.lines import Line2D
+
+    for ax in fig.axes:
+        for art in ax.get_children():
+            if isinstance(art, (QuadMesh, AxesImage)):
+                art.set_rasterized(True)
+            elif isinstance(art, Collection) and len(art.get_paths()) > _DENSE_ELEMENTS:
+                art.set_rasterized(True)
+            elif isinstance(art, Line2D) and len(art.get_xdata()) > _DENSE_ELEMENTS:
+                art.set_rasterized(True)
+
+
 def save_figure(fig, output_dir: str | os.PathLike, name: str, *, svg: bool = True,
                 close: bool = True) -> Path:
     """Save ``fig`` as ``<output_dir>/<name>.png`` (and ``.svg``), atomically.
@@ -79,6 +99,7 @@ def save_figure(fig, output_dir: str | os.PathLike, name: str, *, svg: bool = Tr
     if not has_title:
         raise ValueError(f"figure '{name}' has no title: name the paper figure "
                          "(e.g. 'Fig. 3 — ...') or 'machdyn demo — ...'")
+    _rasterize_dense_artists(fig)
     out = Path(output_dir)
     out.mkdir(parents=True, exist_ok=True)
     png = out / f"{name}.png"
