@@ -1,0 +1,255 @@
+# Virtual test bench for Dalpiaz & Maggiore (1992): the parts that do not depend on the
+# mechanism model (case structure, acquisition chains, tach). EVERYTHING HERE IS
+# RECONSTRUCTED: the paper publishes neither its recordings nor its instruments, so every
+# value below is a choice made by machdyn, justified in its source note and in
+# docs/virtual-bench.md. Data produced with it are SYNTHETIC.
+table: dalpiaz1992_bench
+paper: dalpiaz1992
+title: "machdyn virtual test bench (synthetic) - case structure, acquisition chain, tach"
+citation: "G. Dalpiaz, A. Maggiore, Monitoring automatic machines, Mechanical Systems and Signal Processing 6(6), 1992, 517-534 (bench reconstructed by machdyn; not in the paper)"
+notes: >-
+  Case modes r = 1..4: case{r}_frequency, case{r}_damping, case{r}_modal_mass and the
+  dimensionless mode-shape values at the two bearing-force inputs (case{r}_force_lever_pin,
+  case{r}_force_guide) and at the case accelerometer (case{r}_accel_case). Channel chains:
+  prefix case_acc (case accelerometer next to the lever bearing, Sec. 4.1) and member_acc
+  (accelerometer on the translating output member, Sec. 3.2 and 4.1).
+values:
+  # ------------------------------------------------------------------ sample rates
+  fs_simulation:
+    value: 102400
+    unit: Hz
+    source: "reconstructed - recommended mechanism-simulation rate = 8 x fs_recording (integer decimation); dt = 9.77 us meets the paper's stability rule dt < 0.31/Omega_max (Sec. 3.1) for Omega_max up to 2 pi x 5 kHz"
+    description: "rate at which the truth model's forces and motions are sampled"
+  fs_recording:
+    value: 12800
+    unit: Hz
+    source: "reconstructed - 2.56 x 5000 Hz, the analyser convention for the paper's 0-5000 Hz autopower range (Sec. 4.1)"
+    description: "recording (ADC) sample rate of every bench channel"
+  # ------------------------------------------------------------------ case structure
+  # two modes inside the 130-220 Hz band of high case vibration (Sec. 2.2, Fig. 3), off the
+  # mechanism's ~140 Hz first resonance by > 10 % and clear of the mechanism's 275-290 Hz
+  # second resonance (Sec. 3.2), one case mode below 1 kHz (structure in the FRF of
+  # Fig. 10, 0-1000 Hz) and one in the 1-4 kHz band of high-frequency vibration (Sec. 3.2)
+  case1_frequency:
+    value: 158
+    unit: Hz
+    symbol: "f_c1"
+    source: "reconstructed - case resonance in the 130-220 Hz band where case vibration is high and backlash-sensitive (Sec. 2.2, Fig. 3); 13 % above the mechanism fn1 ~ 140 Hz so the two stay distinguishable"
+  case1_damping:
+    value: 0.035
+    unit: "1"
+    symbol: "zeta_c1"
+    source: "reconstructed - 2-4 % is typical of a bolted cast machine case; with mode 2 it gives the broad 130-220 Hz band of Fig. 3"
+  case1_modal_mass:
+    value: 40
+    unit: kg
+    symbol: "m_c1"
+    source: "reconstructed - sets the level: accelerance peak 1/(2 zeta m) = 0.36 (m/s^2)/N; with mode 2 the lever-pin path has mean |H|^2 = 0.026 (m/s^2/N)^2 over 130-220 Hz, so a lever-pin force of ~13 N rms spread over that band gives the sound-condition band mean 0.05 (m/s^2)^2/Hz of Fig. 3 (to be re-checked against the truth model's bearing forces)"
+  case1_force_lever_pin:
+    value: 1.0
+    unit: "1"
+    source: "reconstructed - mode 1 is a bending of the case wall that carries the lever bearing (reference point of the shape scaling)"
+  case1_force_guide:
+    value: 0.35
+    unit: "1"
+    source: "reconstructed - the prismatic guide sits on the same wall, away from its antinode"
+  case1_accel_case:
+    value: 1.0
+    unit: "1"
+    source: "reconstructed - the case accelerometer is next to the lever bearing (Sec. 4.1), so it sees mode 1 as the lever pin does"
+  case2_frequency:
+    value: 196
+    unit: Hz
+    symbol: "f_c2"
+    source: "reconstructed - second case resonance inside 130-220 Hz (Sec. 2.2, Fig. 3); closes the band towards 220 Hz"
+  case2_damping:
+    value: 0.04
+    unit: "1"
+    symbol: "zeta_c2"
+    source: "reconstructed - typical 2-4 % of a bolted cast case"
+  case2_modal_mass:
+    value: 55
+    unit: kg
+    symbol: "m_c2"
+    source: "reconstructed - a more global (heavier) case mode; accelerance peak at the accelerometer from the lever pin 0.6 x 0.7/(2 x 0.04 x 55) = 0.095 (m/s^2)/N"
+  case2_force_lever_pin:
+    value: 0.6
+    unit: "1"
+    source: "reconstructed - second case mode, moderate motion at the lever bearing"
+  case2_force_guide:
+    value: -0.8
+    unit: "1"
+    source: "reconstructed - the guide moves in antiphase to the lever bearing in this mode, so the two force paths interfere (FRF changes with the force mix)"
+  case2_accel_case:
+    value: 0.7
+    unit: "1"
+    source: "reconstructed - accelerometer next to the lever bearing (Sec. 4.1), slightly off the bearing's shape value"
+  case3_frequency:
+    value: 730
+    unit: Hz
+    symbol: "f_c3"
+    source: "reconstructed - a case panel mode below 1 kHz so the output-to-case FRF (Fig. 10, 0-1000 Hz) has structure besides the 130-220 Hz band; clear of the cam harmonics' strong low orders"
+  case3_damping:
+    value: 0.03
+    unit: "1"
+    symbol: "zeta_c3"
+    source: "reconstructed - typical 2-4 %"
+  case3_modal_mass:
+    value: 25
+    unit: kg
+    symbol: "m_c3"
+    source: "reconstructed - a local panel mode (smaller modal mass); peak accelerance 0.5 x 0.6/(2 x 0.03 x 25) = 0.2 (m/s^2)/N"
+  case3_force_lever_pin:
+    value: 0.5
+    unit: "1"
+    source: "reconstructed - panel mode shape at the lever bearing"
+  case3_force_guide:
+    value: 0.7
+    unit: "1"
+    source: "reconstructed - panel mode shape at the prismatic guide"
+  case3_accel_case:
+    value: -0.6
+    unit: "1"
+    source: "reconstructed - sign change between bearing and accelerometer: a node line between them"
+  case4_frequency:
+    value: 2450
+    unit: Hz
+    symbol: "f_c4"
+    source: "reconstructed - local case mode inside the 1-4 kHz band where the paper sees high-frequency vibrations (Sec. 3.2)"
+  case4_damping:
+    value: 0.02
+    unit: "1"
+    symbol: "zeta_c4"
+    source: "reconstructed - lightly damped local mode"
+  case4_modal_mass:
+    value: 12
+    unit: kg
+    symbol: "m_c4"
+    source: "reconstructed - local mode, small modal mass"
+  case4_force_lever_pin:
+    value: 0.4
+    unit: "1"
+    source: "reconstructed - local mode shape at the lever bearing"
+  case4_force_guide:
+    value: 0.3
+    unit: "1"
+    source: "reconstructed - local mode shape at the guide"
+  case4_accel_case:
+    value: 0.5
+    unit: "1"
+    source: "reconstructed - local mode shape at the accelerometer"
+  # ------------------------------------------------------------------ case accelerometer chain
+  case_acc_sensor_resonance:
+    value: 25
+    unit: kHz
+    source: "reconstructed - stud-mounted general-purpose piezoelectric accelerometer (typ. 20-30 kHz mounted resonance)"
+  case_acc_sensor_damping:
+    value: 0.02
+    unit: "1"
+    source: "reconstructed - piezoelectric sensors are nearly undamped (Q ~ 25)"
+  case_acc_highpass:
+    value: 1.0
+    unit: Hz
+    source: "reconstructed - AC coupling of the charge/ICP conditioner; below the 4.3 Hz revolution frequency at the lowest test speed 260 rpm (Sec. 4.1)"
+  case_acc_antialias_cutoff:
+    value: 5000
+    unit: Hz
+    source: "reconstructed - top of the paper's 0-5000 Hz analysis range (Sec. 4.1); 0.39 x fs_recording"
+  case_acc_antialias_order:
+    value: 8
+    unit: "1"
+    source: "reconstructed - 8th-order elliptic: with 0.1 dB / 80 dB its stop band starts at 6.96 kHz < fs_recording - cut-off = 7.8 kHz, so nothing aliases into 0-5 kHz above -80 dB"
+  case_acc_antialias_ripple_db:
+    value: 0.1
+    unit: "1"
+    source: "reconstructed - pass-band ripple (dB) of an analyser anti-alias filter"
+  case_acc_antialias_stopband_db:
+    value: 80
+    unit: "1"
+    source: "reconstructed - stop-band attenuation (dB), about the dynamic range of a 14-bit acquisition"
+  case_acc_noise_rms:
+    value: 0.02
+    unit: m/s^2
+    source: "reconstructed - sensor + conditioner noise (~0.5 mg) plus background vibration of the running machine; PSD 6e-8 (m/s^2)^2/Hz, far below the 0.05 (m/s^2)^2/Hz band mean of Fig. 3"
+  case_acc_pink_noise_rms:
+    value: 0.01
+    unit: m/s^2
+    source: "reconstructed - 1/f drift of the conditioner; low-frequency, where the paper's coherence is poor anyway (< 20 Hz, Sec. 4.1)"
+  case_acc_adc_bits:
+    value: 16
+    unit: "1"
+    source: "reconstructed - 16-bit ADC"
+  case_acc_full_scale:
+    value: 50
+    unit: g
+    source: "reconstructed - +/-50 g range: the case sees a few m/s^2 rms with shocks up to some tens of m/s^2; LSB = 0.015 m/s^2"
+  case_acc_seed:
+    value: 11
+    unit: "1"
+    source: "reconstructed - default noise seed of the case channel (a run file may override it)"
+  # ------------------------------------------------------------------ output-member accelerometer chain
+  member_acc_sensor_resonance:
+    value: 40
+    unit: kHz
+    source: "reconstructed - small lightweight accelerometer on the moving translating member (higher mounted resonance than the case sensor)"
+  member_acc_sensor_damping:
+    value: 0.02
+    unit: "1"
+    source: "reconstructed - piezoelectric sensor, Q ~ 25"
+  member_acc_highpass:
+    value: 1.0
+    unit: Hz
+    source: "reconstructed - same conditioner as the case channel (the two channels of the Hv FRF estimate of Sec. 4.1 share the chain, so its phase cancels)"
+  member_acc_antialias_cutoff:
+    value: 5000
+    unit: Hz
+    source: "reconstructed - same anti-alias filter as the case channel (Sec. 4.1, 0-5000 Hz)"
+  member_acc_antialias_order:
+    value: 8
+    unit: "1"
+    source: "reconstructed - same as case channel"
+  member_acc_antialias_ripple_db:
+    value: 0.1
+    unit: "1"
+    source: "reconstructed - same as case channel (dB)"
+  member_acc_antialias_stopband_db:
+    value: 80
+    unit: "1"
+    source: "reconstructed - same as case channel (dB)"
+  member_acc_noise_rms:
+    value: 0.05
+    unit: m/s^2
+    source: "reconstructed - sensor noise plus cable motion on the moving member"
+  member_acc_pink_noise_rms:
+    value: 0.02
+    unit: m/s^2
+    source: "reconstructed - 1/f drift of the conditioner"
+  member_acc_adc_bits:
+    value: 16
+    unit: "1"
+    source: "reconstructed - 16-bit ADC"
+  member_acc_full_scale:
+    value: 200
+    unit: g
+    source: "reconstructed - output acceleration reaches about +/-400 m/s^2 (axes of Figs 5-6) plus shocks; +/-200 g keeps them unclipped, LSB = 0.06 m/s^2"
+  member_acc_seed:
+    value: 12
+    unit: "1"
+    source: "reconstructed - default noise seed of the member channel"
+  # ------------------------------------------------------------------ tach
+  tach_position:
+    value: 0
+    unit: deg
+    source: "reconstructed - rising edge at cam angle 0 = bottom of the output stroke, where the paper's one-cycle patterns begin (Sec. 3.2)"
+  tach_pulse_width:
+    value: 10
+    unit: deg
+    source: "reconstructed - once-per-rev target of an inductive proximity probe (Sec. 2.1), 10 deg of cam rotation (3.3 ms at 500 rpm)"
+  tach_edge_width:
+    value: 1
+    unit: deg
+    source: "reconstructed - finite switching of the proximity probe (0.33 ms at 500 rpm, ~4 samples at 12.8 kHz)"
+  tach_amplitude:
+    value: 5
+    unit: V
+    source: "reconstructed - logic-level tach pulse"
