@@ -1,0 +1,196 @@
+"""Normalised cam motion laws s(u) for u in [0, 1] (rise of unit height in unit time).
+
+Each law returns the normalised displacement s and its first three derivatives with
+respect to u. A rise of stroke ``h`` over a cam interval ``beta`` is then
+``x = h s(u)``, ``dx/dtheta = h s'(u) / beta``, ``d2x/dtheta2 = h s''(u) / beta**2`` with
+``u = (theta - theta_start) / beta``.
+
+The piecewise-harmonic laws (modified trapezoid, modified sine) are built from segments of
+acceleration ``s'' = A (p + q sin(w tau) + r cos(w tau))``, ``tau = u - u_segment``,
+integrated analytically; the amplitude ``A`` is fixed by ``s(1) = 1``, so the textbook peak
+coefficients (Ca = 4.888, 5.528) come out of the integration rather than being typed in.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from machdyn.errors import MachdynInputError
+
+__all__ = ["MotionLaw", "motion_law", "MOTION_LAW_NAMES"]
+
+_PI = np.pi
+
+
+@dataclass(frozen=True)
+class _Segment:
+    u0: float
+    u1: float
+    p: float
+    q: float
+    r: float
+    w: float
+
+
+def _segment_values(seg: _Segment, tau, s0, v0):
+    """s, s', s'', s''' of one unit-amplitude segment at local time tau (analytic)."""
+    p, q, r, w = seg.p, seg.q, seg.r, seg.w
+    if w == 0.0:
+        acc = p + (r if r else 0.0) + 0.0 * tau
+        jerk = 0.0 * tau
+        vel = v0 + acc * tau
+        pos = s0 + v0 * tau + 0.5 * acc * tau * tau
+        return pos, vel, acc, jerk
+    sn, cs = np.sin(w * tau), np.cos(w * tau)
+    acc = p + q * sn + r * cs
+    jerk = q * w * cs - r * w * sn
+    vel = v0 + p * tau + q * (1.0 - cs) / w + r * sn / w
+    pos = (s0 + v0 * tau + 0.5 * p * tau * tau + q * (tau / w - sn / (w * w))
+           + r * (1.0 - cs) / (w * w))
+    return pos, vel, acc, jerk
+
+
+class MotionLaw:
+    """A normalised rise law ``s(u)``, ``u`` in [0, 1], ``s(0) = 0``, ``s(1) = 1``.
+
+    Outside [0, 1] the law dwells: ``s = 0`` for ``u < 0``, ``s = 1`` for ``u > 1``,
+    derivatives zero.
+
+    Parameters
+    ----------
+    name : str
+        Law name (see :data:`MOTION_LAW_NAMES`).
+    """
+
+    def __init__(self, name: str, segments=None, polynomial=None, harmonic=None):
+        self.name = name
+        self._poly = None if polynomial is None else np.asarray(polynomial, float)
+        self._harmonic = harmonic
+        self._segments = None
+        if segments is not None:
+            # integrate unit-amplitude segments, then scale so that s(1) = 1
+            segs, starts = [], []
+            s0 = v0 = 0.0
+            for seg in segments:
+                starts.append((s0, v0))
+                s0, v0, _, _ = _segment_values(seg, seg.u1 - seg.u0, s0, v0)
+                segs.append(seg)
+            self._amplitude = 1.0 / s0
+            self._segments = segs
+            self._starts = starts
+            self._edges = np.array([s.u0 for s in segs] + [segs[-1].u1])
+
+    def evaluate(self, u):
+        """Normalised displacement and its derivatives.
+
+        Parameters
+        ----------
+        u : array_like
+            Normalised time (cam angle), dimensionless; values outside [0, 1] dwell.
+
+        Returns
+        -------
+        (s, ds_du, d2s_du2, d3s_du3) : tuple of numpy.ndarray
+            Dimensionless displacement and its first three derivatives with respect to u.
+        """
+        u = np.asarray(u, float)
+        uc = np.clip(u, 0.0, 1.0)
+        inside = (u >= 0.0) & (u <= 1.0)
+        if self._poly is not None:
+            c = self._poly                       # s = sum c_k u^k
+            pw = np.polynomial.polynomial
+            s = pw.polyval(uc, c)
+            s1 = pw.polyval(uc, pw.polyder(c, 1))
+            s2 = pw.polyval(uc, pw.polyder(c, 2))
+            s3 = pw.polyval(uc, pw.polyder(c, 3))
+        elif self._harmonic is not None:         # cycloidal
+            a = 2.0 * _PI * uc
+            s = uc - np.sin(a) / (2.0 * _PI)
+            s1 = 1.0 - np.cos(a)
+            s2 = 2.0 * _PI * np.sin(a)
+            s3 = 4.0 * _PI * _PI * np.cos(a)
+        else:
+            idx = np.clip(np.searchsorted(self._edges, uc, side="right") - 1, 0,
+                          len(self._segments) - 1)
+            s = np.empty_like(uc)
+            s1, s2, s3 = np.empty_like(uc), np.empty_like(uc), np.empty_like(uc)
+            for k, seg in enumerate(self._segments):
+                m = idx == k
+                if not np.any(m):
+                    continue
+                p0, v0 = self._starts[k]
+                vals = _segment_values(seg, uc[m] - seg.u0, p0, v0)
+                s[m], s1[m], s2[m], s3[m] = vals
+            amp = self._amplitude
+            s, s1, s2, s3 = s * amp, s1 * amp, s2 * amp, s3 * amp
+        s = np.where(u > 1.0, 1.0, np.where(u < 0.0, 0.0, s))
+        return s, np.where(inside, s1, 0.0), np.where(inside, s2, 0.0), np.where(inside, s3, 0.0)
+
+    def peak_coefficients(self, n: int = 200001):
+        """Peak velocity, acceleration and jerk coefficients Cv, Ca, Cj (dimensionless).
+
+        ``max|s'|``, ``max|s''|``, ``max|s'''|`` over [0, 1] on a grid of ``n`` points
+        (textbook values: cycloidal Cv = 2, Ca = 2 pi; modified sine Ca = 5.528; modified
+        trapezoid Ca = 4.888; 3-4-5 polynomial Ca = 5.7735).
+        """
+        u = np.linspace(0.0, 1.0, n)
+        _, s1, s2, s3 = self.evaluate(u)
+        return float(np.max(np.abs(s1))), float(np.max(np.abs(s2))), float(np.max(np.abs(s3)))
+
+    def __repr__(self):
+        return f"MotionLaw({self.name!r})"
+
+
+def _modified_trapezoid():
+    w = 4.0 * _PI
+    segs = [_Segment(0.0, 0.125, 0.0, 1.0, 0.0, w),       # A sin(4 pi u)
+            _Segment(0.125, 0.375, 1.0, 0.0, 0.0, 0.0),   # +A
+            _Segment(0.375, 0.625, 0.0, 0.0, 1.0, w),     # A cos(4 pi (u - 3/8))
+            _Segment(0.625, 0.875, -1.0, 0.0, 0.0, 0.0),  # -A
+            _Segment(0.875, 1.0, 0.0, 0.0, -1.0, w)]      # -A cos(4 pi (u - 7/8))
+    return MotionLaw("modified_trapezoid", segments=segs)
+
+
+def _modified_sine():
+    segs = [_Segment(0.0, 0.125, 0.0, 1.0, 0.0, 4.0 * _PI),          # A sin(4 pi u)
+            _Segment(0.125, 0.875, 0.0, 0.0, 1.0, 4.0 * _PI / 3.0),  # A cos(4pi/3 (u-1/8))
+            _Segment(0.875, 1.0, 0.0, 0.0, -1.0, 4.0 * _PI)]         # -A cos(4 pi (u-7/8))
+    return MotionLaw("modified_sine", segments=segs)
+
+
+_LAWS = {
+    "cycloidal": lambda: MotionLaw("cycloidal", harmonic=True),
+    "modified_sine": _modified_sine,
+    "modified_trapezoid": _modified_trapezoid,
+    "polynomial_345": lambda: MotionLaw("polynomial_345",
+                                        polynomial=[0, 0, 0, 10.0, -15.0, 6.0]),
+}
+#: Names accepted by :func:`motion_law` (and in a :class:`CamLaw` segment's ``law``).
+MOTION_LAW_NAMES = tuple(_LAWS)
+_CACHE: dict[str, MotionLaw] = {}
+
+
+def motion_law(name: str) -> MotionLaw:
+    """The normalised rise law called ``name``.
+
+    Parameters
+    ----------
+    name : str
+        One of ``cycloidal``, ``modified_sine``, ``modified_trapezoid``, ``polynomial_345``.
+
+    Returns
+    -------
+    MotionLaw
+
+    Raises
+    ------
+    MachdynInputError
+        Unknown name (the accepted names are listed).
+    """
+    if name not in _LAWS:
+        raise MachdynInputError(f"unknown motion law '{name}'", field="law",
+                                fix=f"use one of {', '.join(MOTION_LAW_NAMES)}")
+    if name not in _CACHE:
+        _CACHE[name] = _LAWS[name]()
+    return _CACHE[name]
