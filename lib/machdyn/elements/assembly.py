@@ -1,0 +1,199 @@
+"""Force assembly shared by the compiled kernel and the reference (solve_ivp) path.
+
+:func:`assemble_forces` evaluates every element of a compiled model at one state and
+returns the generalised forces on the dofs. It is compiled (``@njit(cache=True)``) for
+the finite-difference kernel; the reference integrator calls its interpreted version
+``assemble_forces.py_func``, so both integrators share the element physics but not the
+integration. Coulomb friction is *not* applied here (only its capacity ``mu|N| + Fls``
+is computed): how the stick phase is resolved belongs to each integrator.
+"""
+from __future__ import annotations
+
+from numba import njit
+
+from machdyn.elements import base as B
+from machdyn.elements._tables import table_integral, table_lookup
+from machdyn.elements.friction import coulomb_capacity
+from machdyn.elements.gap import gap_penetration
+from machdyn.elements.hertz import hertz_series_force
+from machdyn.elements.springs import damper_power, spring_energy, spring_force
+from machdyn.elements.squeeze import squeeze_gap_damping
+
+__all__ = ["assemble_forces", "endpoint_state", "distribute_force"]
+
+
+@njit(cache=True, _nrt=False, inline="always")
+def endpoint_state(kind, idx, w, v, xin, vin, cp_master, cp_table, cp_c0,
+                   tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode):
+    """Position, velocity, force ratio and master dof of one endpoint.
+
+    Returns
+    -------
+    (float, float, float, int)
+        ``(position, velocity, ratio, dof)``: a force F on this endpoint adds
+        ``ratio * F`` to the generalised force of ``dof`` (``-1``: none, the reaction of
+        an input is accumulated separately). For a coupled coordinate ``y = Y(x)``:
+        ``ratio = T(x) = dY/dx`` and ``velocity = T(x) x'``.
+    """
+    if kind == B.END_DOF:
+        return w[idx], v[idx], 1.0, idx
+    if kind == B.END_GROUND:
+        return 0.0, 0.0, 0.0, -1
+    if kind == B.END_INPUT:
+        return xin[idx], vin[idx], 0.0, -1
+    m = cp_master[idx]
+    t = cp_table[idx]
+    ratio, _ = table_lookup(t, w[m], tab_off, tab_len, tab_x, tab_y, tab_mode)
+    pos = cp_c0[idx] + table_integral(t, w[m], tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode)
+    return pos, ratio * v[m], ratio, m
+
+
+@njit(cache=True, _nrt=False, inline="always")
+def distribute_force(force, kind, idx, ratio, dof, Q, R):
+    """Add a force acting on one endpoint to the dof forces Q or input reactions R."""
+    if dof >= 0:
+        Q[dof] += ratio * force
+    elif kind == B.END_INPUT:
+        R[idx] += force
+
+
+@njit(cache=True, _nrt=False, inline="always")
+def assemble_forces(w, v, xin, vin, fext,
+                    el_type, ea_kind, ea_idx, eb_kind, eb_idx, el_fp, el_ip,
+                    cp_master, cp_table, cp_c0,
+                    tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode,
+                    Q, R, F, state, capacity):
+    """Evaluate all non-friction elements at one state.
+
+    Parameters
+    ----------
+    w, v : numpy.ndarray
+        Dof positions [m or rad] and velocities.
+    xin, vin : numpy.ndarray
+        Prescribed input positions and velocities at this time.
+    fext : numpy.ndarray
+        External force signals at this time [N or N m].
+    el_type ... tab_mode : numpy.ndarray
+        The compiled model arrays (:class:`machdyn.models.CompiledModel`).
+    Q : numpy.ndarray
+        Out: generalised force on each dof (friction excluded) [N].
+    R : numpy.ndarray
+        Out: sum of element forces acting on each input coordinate [N].
+    F : numpy.ndarray
+        Out: force of each element on its endpoint b [N] (0 for friction).
+    state : numpy.ndarray
+        Out: gap contacts +-1 when closed on the +/- side, 0 open; others 0.
+    capacity : numpy.ndarray
+        Out: friction capacity ``mu |N| + Fls`` of each friction element [N].
+
+    Returns
+    -------
+    (float, float, float, float)
+        ``(external power, dissipated power, parametric power, potential energy)``
+        [W, W, W, J].
+    """
+    for i in range(Q.shape[0]):
+        Q[i] = 0.0
+    for i in range(R.shape[0]):
+        R[i] = 0.0
+    p_ext = 0.0
+    p_diss = 0.0
+    p_par = 0.0
+    energy = 0.0
+    n_el = el_type.shape[0]
+    for e in range(n_el):
+        typ = el_type[e]
+        F[e] = 0.0
+        state[e] = 0.0
+        capacity[e] = 0.0
+        if typ == B.COULOMB_FRICTION:
+            continue
+        pa, va, ra, da = endpoint_state(ea_kind[e], ea_idx[e], w, v, xin, vin, cp_master,
+                                        cp_table, cp_c0, tab_off, tab_len, tab_x, tab_y,
+                                        tab_z, tab_mode)
+        pb, vb, rb, db = endpoint_state(eb_kind[e], eb_idx[e], w, v, xin, vin, cp_master,
+                                        cp_table, cp_c0, tab_off, tab_len, tab_x, tab_y,
+                                        tab_z, tab_mode)
+        if typ == B.EXTERNAL_FORCE:
+            f = fext[el_ip[e, B.IP_N_TABLE]]
+            p_ext += f * vb
+            F[e] = f
+            distribute_force(f, eb_kind[e], eb_idx[e], rb, db, Q, R)
+            continue
+        u = pb - pa
+        du = vb - va
+        k = el_fp[e, B.FP_K]
+        dkdt = 0.0
+        t = el_ip[e, B.IP_K_TABLE]
+        if t >= 0:
+            s, sv, _, _ = endpoint_state(el_ip[e, B.IP_K_COORD_KIND], el_ip[e, B.IP_K_COORD_IDX],
+                                         w, v, xin, vin, cp_master, cp_table, cp_c0, tab_off,
+                                         tab_len, tab_x, tab_y, tab_z, tab_mode)
+            k, slope = table_lookup(t, s, tab_off, tab_len, tab_x, tab_y, tab_mode)
+            dkdt = slope * sv
+        q = el_fp[e, B.FP_Q]
+        f = 0.0
+        if typ == B.SPRING_DAMPER:
+            u0 = el_fp[e, B.FP_U0]
+            c = q * k if q > 0.0 else el_fp[e, B.FP_C]
+            f = spring_force(u, k, u0) - c * du + el_fp[e, B.FP_PRELOAD]
+            energy += spring_energy(u, k, u0) - el_fp[e, B.FP_PRELOAD] * u
+            p_diss += damper_power(du, c)
+            d = u - u0
+            p_par += 0.5 * d * d * dkdt
+        elif typ == B.GAP_CONTACT:
+            pen = gap_penetration(u, el_fp[e, B.FP_GAP])
+            if pen != 0.0:
+                sgn = 1.0 if pen > 0.0 else -1.0
+                law = el_ip[e, B.IP_HERTZ]
+                if law == B.HERTZ_POINT:
+                    fm, kt, en = hertz_series_force(abs(pen), el_fp[e, B.FP_HERTZ_K], k,
+                                                    el_fp[e, B.FP_HERTZ_N])
+                elif law == B.HERTZ_TABLE:
+                    ht = el_ip[e, B.IP_HERTZ_TABLE]
+                    fm, kt = table_lookup(ht, abs(pen), tab_off, tab_len, tab_x, tab_y, tab_mode)
+                    en = table_integral(ht, abs(pen), tab_off, tab_len, tab_x, tab_y, tab_z,
+                                        tab_mode)
+                else:
+                    fm = k * abs(pen)
+                    kt = k
+                    en = 0.5 * k * pen * pen
+                    p_par += 0.5 * pen * pen * dkdt
+                c = q * kt if q > 0.0 else el_fp[e, B.FP_C]
+                f = -sgn * fm - c * du
+                energy += en
+                p_diss += damper_power(du, c)
+                state[e] = sgn
+            elif el_ip[e, B.IP_SQUEEZE] == 1:
+                c = squeeze_gap_damping(u, du, el_fp[e, B.FP_GAP], el_fp[e, B.FP_ETA],
+                                        el_fp[e, B.FP_LEN], el_fp[e, B.FP_DIA],
+                                        el_fp[e, B.FP_HMIN], el_fp[e, B.FP_FILM_SCALE],
+                                        el_fp[e, B.FP_DAMP_SCALE])
+                f = -c * du
+                p_diss += damper_power(du, c)
+        F[e] = f
+        distribute_force(f, eb_kind[e], eb_idx[e], rb, db, Q, R)
+        distribute_force(-f, ea_kind[e], ea_idx[e], ra, da, Q, R)
+    # friction capacities (after all forces, so a normal force may follow an element force)
+    for e in range(n_el):
+        if el_type[e] != B.COULOMB_FRICTION:
+            continue
+        normal = el_fp[e, B.FP_N0]
+        nt = el_ip[e, B.IP_N_TABLE]
+        rt = el_ip[e, B.IP_RATIO_TABLE]
+        ref = el_ip[e, B.IP_REF_ELEMENT]
+        s = 0.0
+        if nt >= 0 or rt >= 0:
+            s, _, _, _ = endpoint_state(el_ip[e, B.IP_N_COORD_KIND], el_ip[e, B.IP_N_COORD_IDX],
+                                        w, v, xin, vin, cp_master, cp_table, cp_c0, tab_off,
+                                        tab_len, tab_x, tab_y, tab_z, tab_mode)
+        if nt >= 0:
+            n_tab, _ = table_lookup(nt, s, tab_off, tab_len, tab_x, tab_y, tab_mode)
+            normal += n_tab
+        if ref >= 0:
+            ratio = 1.0
+            if rt >= 0:
+                ratio, _ = table_lookup(rt, s, tab_off, tab_len, tab_x, tab_y, tab_mode)
+            normal += ratio * abs(F[ref])
+        capacity[e] = coulomb_capacity(el_fp[e, B.FP_MU], normal, el_fp[e, B.FP_FLS])
+    return p_ext, p_diss, p_par, energy

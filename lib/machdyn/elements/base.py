@@ -1,0 +1,85 @@
+"""The element contract: type codes, endpoint kinds and the flat parameter layout.
+
+Every element of a machdyn model joins two *endpoints* ``a`` and ``b``. An endpoint is a
+free degree of freedom (dof), the ground, a prescribed input coordinate or a *coupled*
+(virtual) coordinate ``y = Y(x_master)`` (e.g. paper 1's ``y2 = \\int T dx2``).
+
+Sign convention (the one of Eq. (3), Dalpiaz & Maggiore 1992): the relative
+displacement is ``u = w_b - w_a`` and the relative velocity ``du = v_b - v_a``; an
+element returns the force ``F`` it exerts **on endpoint b**; endpoint ``a`` receives
+``-F``. A spring therefore gives ``F = -k u`` (``Fe2 = -k2 (x2 - x1)`` with ``a = x1``,
+``b = x2``). A force acting on a coupled coordinate ``y = Y(x)`` is mapped to its master
+dof by virtual work: generalised force ``T(x) F`` with ``T = dY/dx``.
+
+A compiled model stores elements in a float block ``el_fp[n_el, N_FLOAT]`` and an int
+block ``el_ip[n_el, N_INT]``; the column names below are the contract shared by the
+compiled kernel and the reference (solve_ivp) path, both of which call
+:func:`machdyn.elements.assembly.assemble_forces`.
+"""
+from __future__ import annotations
+
+__all__ = [
+    "SPRING_DAMPER", "GAP_CONTACT", "COULOMB_FRICTION", "EXTERNAL_FORCE", "ELEMENT_TYPES",
+    "END_DOF", "END_GROUND", "END_INPUT", "END_COUPLED",
+    "HERTZ_NONE", "HERTZ_POINT", "HERTZ_TABLE",
+    "N_FLOAT", "N_INT",
+]
+
+# --- element type codes ------------------------------------------------------------
+SPRING_DAMPER = 1      #: linear or position-dependent spring + viscous damper
+GAP_CONTACT = 2        #: backlash contact (total clearance g), Hertz option, squeeze film
+COULOMB_FRICTION = 3   #: Coulomb friction with stick phase, Ff = -sign(v)(mu N + Fls)
+EXTERNAL_FORCE = 4     #: prescribed force/torque on a dof (law or table of time)
+
+#: model-file ``type:`` name -> code
+ELEMENT_TYPES = {
+    "spring_damper": SPRING_DAMPER,
+    "gap_contact": GAP_CONTACT,
+    "coulomb_friction": COULOMB_FRICTION,
+    "external_force": EXTERNAL_FORCE,
+}
+
+# --- endpoint kinds ------------------------------------------------------------------
+END_DOF = 0
+END_GROUND = 1
+END_INPUT = 2
+END_COUPLED = 3
+
+# --- Hertz laws ------------------------------------------------------------------------
+HERTZ_NONE = 0    #: linear contact spring k (possibly position dependent)
+HERTZ_POINT = 1   #: power law F = K d_h^n (n = 3/2: Hertz point) in series with the rib k
+HERTZ_TABLE = 2   #: tabulated force-deflection curve of the contact (series already folded in)
+
+# --- float parameter columns (el_fp) -------------------------------------------------
+FP_K = 0            #: stiffness k [N/m] (constant part; rib stiffness with Hertz)
+FP_C = 1            #: damping coefficient given directly c [N s/m] (used if FP_Q == 0)
+FP_Q = 2            #: proportionality constant q [s] in c = q k
+FP_GAP = 3          #: total clearance g [m] (contact at |u| = g/2)
+FP_U0 = 4           #: spring offset: force -k (u - u0) [m]
+FP_HERTZ_K = 5      #: power-law contact coefficient K [N/m^n]
+FP_ETA = 6          #: lubricant dynamic viscosity eta' [Pa s]
+FP_LEN = 7          #: roller length b' [m]
+FP_DIA = 8          #: roller diameter d' [m]
+FP_HMIN = 9         #: minimum film thickness h_min' [m] (physical)
+FP_FILM_SCALE = 10  #: model length per physical length (h' = h / scale), i for paper 1
+FP_DAMP_SCALE = 11  #: model damping per physical damping (1/i^2 for paper 1)
+FP_MU = 12          #: friction coefficient mu [-]
+FP_N0 = 13          #: constant normal force N [N]
+FP_FLS = 14         #: seal friction force Fls [N]
+FP_PRELOAD = 15     #: constant preload force on b [N]
+FP_HERTZ_N = 16     #: exponent n of the power-law contact F = K d^n
+N_FLOAT = 17
+
+# --- int parameter columns (el_ip) ---------------------------------------------------
+IP_K_TABLE = 0       #: table id of k(s) or -1
+IP_K_COORD_KIND = 1  #: endpoint kind of the table coordinate s
+IP_K_COORD_IDX = 2   #: index of s
+IP_HERTZ = 3         #: HERTZ_* law
+IP_HERTZ_TABLE = 4   #: table id of F(delta) for HERTZ_TABLE
+IP_SQUEEZE = 5       #: 1 = squeeze-film damping while the gap is open
+IP_N_TABLE = 6       #: friction: table id of N(s) or -1; external force: signal index
+IP_RATIO_TABLE = 7   #: friction: table id of N/|F_ref|(s) or -1
+IP_REF_ELEMENT = 8   #: friction: element whose |force| produces the normal force, or -1
+IP_N_COORD_KIND = 9  #: friction: kind of the N/ratio table coordinate
+IP_N_COORD_IDX = 10  #: friction: index of that coordinate
+N_INT = 11

@@ -1,0 +1,15 @@
+"""Time integration of compiled models (know nothing of a particular machine).
+
+- :mod:`~machdyn.integrators.fd_kernel`  the paper's explicit finite-difference scheme,
+  one generic ``@njit(cache=True)`` kernel
+- :mod:`~machdyn.integrators.reference`  scipy solve_ivp with friction switching events
+- :mod:`~machdyn.integrators.stability`  the paper's stability rules over the stroke
+- :mod:`~machdyn.integrators.decimation` block-average + FIR output decimation
+"""
+from machdyn.integrators.decimation import decimation_plan, decimation_response
+from machdyn.integrators.fd_kernel import fd_kernel
+from machdyn.integrators.reference import integrate_reference
+from machdyn.integrators.stability import StabilityLimit, stable_time_step
+
+__all__ = ["fd_kernel", "integrate_reference", "stable_time_step", "StabilityLimit",
+           "decimation_plan", "decimation_response"]

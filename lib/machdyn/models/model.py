@@ -1,0 +1,527 @@
+"""The in-memory model: dofs, prescribed inputs, couplings, elements (all SI).
+
+A :class:`Model` is immutable; edits (:meth:`Model.with_element`,
+:meth:`Model.without_element`, :meth:`Model.with_params`, :meth:`Model.with_dof`) return a
+new model, which is
+what the discrepancy diagnosis needs (add a gap, a friction element, change a value and
+re-simulate). :meth:`Model.compile` turns a model into the flat arrays of
+:class:`CompiledModel` that the compiled kernel and the reference path both consume.
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any, Mapping
+
+import numpy as np
+
+from machdyn.elements import base as B
+from machdyn.elements._tables import build_tables
+from machdyn.elements.hertz import series_force_deflection_table
+from machdyn.errors import MachdynInputError
+from machdyn.models.laws import Law
+
+__all__ = ["Dof", "Input", "Coupling", "Element", "PositionTable", "Model", "CompiledModel",
+           "ELEMENT_PARAMS"]
+
+GROUND = "ground"
+
+#: parameters each element type accepts (SI values) -> required?
+ELEMENT_PARAMS = {
+    "spring_damper": {"stiffness": True, "damping": False, "damping_q": False,
+                      "offset": False, "preload": False},
+    "gap_contact": {"clearance_total": True, "stiffness": True, "damping": False,
+                    "damping_q": False, "hertz": False, "squeeze_film": False},
+    "coulomb_friction": {"mu": True, "seal_force": False, "normal_force": False,
+                         "normal_from": False, "normal_ratio": False},
+    "external_force": {"law": True},
+}
+
+
+@dataclass(frozen=True)
+class PositionTable:
+    """A parameter tabulated over a coordinate: ``y(s)`` with ``s`` the coordinate ``over``.
+
+    Attributes
+    ----------
+    x : numpy.ndarray
+        Node values of the coordinate (strictly increasing, SI).
+    y : numpy.ndarray
+        Parameter values at the nodes (SI).
+    over : str
+        Id of the coordinate (a dof, an input or a coupled coordinate).
+    """
+
+    x: np.ndarray
+    y: np.ndarray
+    over: str
+
+
+@dataclass(frozen=True)
+class Dof:
+    """A free degree of freedom.
+
+    Attributes
+    ----------
+    id : str
+    kind : str
+        ``"translational"`` (mass [kg], position [m]) or ``"rotational"`` (inertia
+        [kg m^2], angle [rad]).
+    mass : float
+        Mass or inertia (> 0).
+    position : float
+        Initial position.
+    velocity : float
+        Initial velocity.
+    """
+
+    id: str
+    kind: str
+    mass: float
+    position: float = 0.0
+    velocity: float = 0.0
+
+
+@dataclass(frozen=True)
+class Input:
+    """A prescribed coordinate (its reaction force is an output).
+
+    Attributes
+    ----------
+    id : str
+    kind : str
+    law : Law
+        Position law of time (:mod:`machdyn.models.laws`).
+    """
+
+    id: str
+    kind: str
+    law: Law
+
+
+@dataclass(frozen=True)
+class Coupling:
+    """A coupled (massless, virtual) coordinate ``y = Y(x)``, ``T = dY/dx`` tabulated.
+
+    ``Y(x) = offset + \\int_{reference}^{x} T(s) ds`` (exact integral of the
+    piecewise-linear T), so ``dY/dx`` equals ``T`` exactly (energy consistent).
+
+    Attributes
+    ----------
+    id, master : str
+        Coordinate id and the dof it follows.
+    ratio_x, ratio : numpy.ndarray
+        Nodes of ``T(x)`` (a constant ratio is two equal nodes).
+    offset, reference : float
+        ``Y(reference) = offset``.
+    kind : str
+        Kind of the coupled coordinate (``translational``/``rotational``).
+    """
+
+    id: str
+    master: str
+    ratio_x: np.ndarray
+    ratio: np.ndarray
+    offset: float = 0.0
+    reference: float = 0.0
+    kind: str = "translational"
+
+
+@dataclass(frozen=True)
+class Element:
+    """One element between endpoints ``a`` and ``b`` (force reported on b, ``u = b - a``).
+
+    Attributes
+    ----------
+    id, type : str
+        Unique id and type name (a key of :data:`ELEMENT_PARAMS`).
+    a, b : str
+        Endpoint ids (``"ground"``, a dof, an input or a coupled coordinate).
+    params : Mapping
+        SI parameters (floats, :class:`PositionTable`, dicts for ``hertz`` and
+        ``squeeze_film``, a :class:`Law` for ``external_force``).
+    """
+
+    id: str
+    type: str
+    a: str
+    b: str
+    params: Mapping[str, Any] = field(default_factory=dict)
+
+
+def _freeze(d):
+    return MappingProxyType(dict(d))
+
+
+@dataclass(frozen=True, eq=False)
+class Model:
+    """A lumped-parameter model (component element method), immutable.
+
+    Attributes
+    ----------
+    name : str
+    dofs, inputs, couplings, elements : tuple
+    source : Path or None
+        File it was loaded from (named in error messages).
+    description : str
+    """
+
+    name: str
+    dofs: tuple
+    inputs: tuple = ()
+    couplings: tuple = ()
+    elements: tuple = ()
+    source: Path | None = None
+    description: str = ""
+
+    # ------------------------------------------------------------------ queries
+    @property
+    def coordinate_ids(self) -> list[str]:
+        """All coordinate ids: dofs, inputs, couplings (and ``ground``)."""
+        return ([d.id for d in self.dofs] + [i.id for i in self.inputs]
+                + [c.id for c in self.couplings] + [GROUND])
+
+    def element(self, element_id: str) -> Element:
+        """The element with this id (``KeyError`` listing the ids if absent)."""
+        for e in self.elements:
+            if e.id == element_id:
+                return e
+        raise KeyError(f"no element '{element_id}'; elements: {[e.id for e in self.elements]}")
+
+    def dof(self, dof_id: str) -> Dof:
+        """The dof with this id."""
+        for d in self.dofs:
+            if d.id == dof_id:
+                return d
+        raise KeyError(f"no dof '{dof_id}'; dofs: {[d.id for d in self.dofs]}")
+
+    # ------------------------------------------------------------------ edits
+    def with_element(self, element: Element) -> "Model":
+        """A new model with ``element`` added (or replacing the element of the same id)."""
+        els = [e for e in self.elements if e.id != element.id]
+        replaced = len(els) != len(self.elements)
+        if replaced:
+            els = [element if e.id == element.id else e for e in self.elements]
+        else:
+            els.append(element)
+        new = dataclasses.replace(self, elements=tuple(els))
+        new.validate()
+        return new
+
+    def with_dof(self, dof: Dof, *elements: Element) -> "Model":
+        """A new model with an extra dof (and the elements that attach it), e.g. a mode.
+
+        Parameters
+        ----------
+        dof : Dof
+            The new degree of freedom (unique id).
+        *elements : Element
+            Elements connecting it (added after the existing ones).
+        """
+        new = dataclasses.replace(self, dofs=self.dofs + (dof,),
+                                  elements=self.elements + tuple(elements))
+        new.validate()
+        return new
+
+    def without_element(self, element_id: str) -> "Model":
+        """A new model without the element ``element_id``."""
+        self.element(element_id)
+        new = dataclasses.replace(self, elements=tuple(e for e in self.elements
+                                                       if e.id != element_id))
+        new.validate()
+        return new
+
+    def with_params(self, target_id: str, **changes) -> "Model":
+        """A new model with parameters of one element or dof changed (SI values).
+
+        Parameters
+        ----------
+        target_id : str
+            An element id (keys of :data:`ELEMENT_PARAMS` for its type, ``None`` removes
+            an optional parameter) or a dof id (``mass``, ``position``, ``velocity``).
+        **changes
+            New values.
+        """
+        for d in self.dofs:
+            if d.id == target_id:
+                bad = set(changes) - {"mass", "position", "velocity"}
+                if bad:
+                    raise MachdynInputError(f"unknown dof parameter(s) {sorted(bad)}",
+                                            field=target_id, fix="use mass, position, velocity")
+                dofs = tuple(dataclasses.replace(d, **changes) if d.id == target_id else d
+                             for d in self.dofs)
+                new = dataclasses.replace(self, dofs=dofs)
+                new.validate()
+                return new
+        el = self.element(target_id)
+        allowed = ELEMENT_PARAMS[el.type]
+        bad = set(changes) - set(allowed)
+        if bad:
+            raise MachdynInputError(f"unknown {el.type} parameter(s) {sorted(bad)}",
+                                    field=target_id, fix=f"use {', '.join(allowed)}")
+        params = dict(el.params)
+        for key, val in changes.items():
+            if val is None:
+                params.pop(key, None)
+            else:
+                params[key] = val
+        return self.with_element(dataclasses.replace(el, params=_freeze(params)))
+
+    # ------------------------------------------------------------------ checks
+    def validate(self) -> None:
+        """Check ids, endpoints and required parameters (MachdynInputError if bad)."""
+        src = self.source
+        seen: dict[str, str] = {}
+        for what, items in (("dofs", self.dofs), ("inputs", self.inputs),
+                            ("couplings", self.couplings), ("elements", self.elements)):
+            for i, it in enumerate(items):
+                if it.id == GROUND:
+                    raise MachdynInputError("'ground' is reserved", file=src,
+                                            field=f"{what}[{i}].id", fix="rename it")
+                if it.id in seen:
+                    raise MachdynInputError(
+                        f"duplicate id '{it.id}' (also in {seen[it.id]})", file=src,
+                        field=f"{what}[{i}].id", fix="give every dof/input/coupling/element "
+                                                     "a unique id")
+                seen[it.id] = what
+        if not self.dofs:
+            raise MachdynInputError("a model needs at least one dof", file=src, field="dofs",
+                                    fix="add a dof with id, kind and mass")
+        for i, d in enumerate(self.dofs):
+            if not (np.isfinite(d.mass) and d.mass > 0):
+                raise MachdynInputError(f"mass/inertia of dof '{d.id}' must be > 0, got {d.mass}",
+                                        file=src, field=f"dofs[{i}].mass",
+                                        fix="give a positive mass (kg) or inertia (kg*m^2)")
+        dof_ids = {d.id for d in self.dofs}
+        coords = set(self.coordinate_ids)
+        for i, c in enumerate(self.couplings):
+            if c.master not in dof_ids:
+                raise MachdynInputError(
+                    f"coupling '{c.id}' refers to unknown dof '{c.master}'", file=src,
+                    field=f"couplings[{i}].master",
+                    fix=f"use one of the dofs: {', '.join(sorted(dof_ids))}")
+        el_ids = [e.id for e in self.elements]
+        for i, e in enumerate(self.elements):
+            f = f"elements[{i}]"
+            if e.type not in ELEMENT_PARAMS:
+                raise MachdynInputError(f"unknown element type '{e.type}'", file=src,
+                                        field=f"{f}.type",
+                                        fix=f"use one of {', '.join(ELEMENT_PARAMS)}")
+            for end, name in ((e.a, "a"), (e.b, "b")):
+                if end not in coords:
+                    raise MachdynInputError(
+                        f"element '{e.id}' refers to unknown coordinate '{end}'", file=src,
+                        field=f"{f}.between",
+                        fix=f"use one of: {', '.join(sorted(coords))}")
+            for key, req in ELEMENT_PARAMS[e.type].items():
+                if req and e.params.get(key) is None:
+                    extra = " (a gap without stiffness transmits no force)" \
+                        if e.type == "gap_contact" and key == "stiffness" else ""
+                    raise MachdynInputError(f"{e.type} '{e.id}' needs '{key}'{extra}", file=src,
+                                            field=f"{f}.{key}", fix=f"add {key}: to the element")
+            for key, val in e.params.items():
+                if isinstance(val, PositionTable) and val.over not in coords:
+                    raise MachdynInputError(
+                        f"table of '{key}' is over unknown coordinate '{val.over}'", file=src,
+                        field=f"{f}.{key}.over", fix=f"use one of: {', '.join(sorted(coords))}")
+            if e.type == "coulomb_friction":
+                if e.b not in dof_ids or (e.a != GROUND and e.a not in
+                                          {i.id for i in self.inputs}):
+                    raise MachdynInputError(
+                        f"friction '{e.id}' must act between ground or an input (a) and a dof (b)",
+                        file=src, field=f"{f}.between", fix="write between: [ground, <dof id>]")
+                ref = e.params.get("normal_from")
+                if ref is not None and ref not in el_ids:
+                    raise MachdynInputError(f"normal_from refers to unknown element '{ref}'",
+                                            file=src, field=f"{f}.normal_from",
+                                            fix=f"use one of {', '.join(el_ids)}")
+            if e.type == "external_force" and (e.a != GROUND or e.b not in dof_ids):
+                raise MachdynInputError(f"external force '{e.id}' must act on a dof",
+                                        file=src, field=f"{f}.on", fix="write on: <dof id>")
+            if e.type in ("spring_damper", "gap_contact"):
+                if e.params.get("damping") is not None and e.params.get("damping_q") is not None:
+                    raise MachdynInputError("give damping or damping_q, not both", file=src,
+                                            field=f"{f}.damping",
+                                            fix="keep c = q k (damping_q) or a direct c")
+                for key in ("damping", "damping_q"):
+                    val = e.params.get(key)
+                    if val is not None and not isinstance(val, PositionTable) and val < 0:
+                        raise MachdynInputError(f"{key} must be >= 0", file=src,
+                                                field=f"{f}.{key}", fix="give a value >= 0")
+            if e.type == "gap_contact" and e.params["clearance_total"] < 0:
+                raise MachdynInputError("clearance_total must be >= 0", file=src,
+                                        field=f"{f}.clearance_total",
+                                        fix="give the total clearance g (contact at +-g/2)")
+
+    # ------------------------------------------------------------------ compile
+    def compile(self) -> "CompiledModel":
+        """Flatten the model into the arrays of :class:`CompiledModel`."""
+        self.validate()
+        return CompiledModel.from_model(self)
+
+
+@dataclass(frozen=True, eq=False)
+class CompiledModel:
+    """Flat arrays of a model (what the kernel and the reference path consume).
+
+    See :mod:`machdyn.elements.base` for the columns of ``el_fp``/``el_ip``; tables are
+    flattened by :func:`machdyn.elements._tables.build_tables`.
+    """
+
+    model: Model
+    mass: np.ndarray
+    w_init: np.ndarray
+    v_init: np.ndarray
+    el_type: np.ndarray
+    ea_kind: np.ndarray
+    ea_idx: np.ndarray
+    eb_kind: np.ndarray
+    eb_idx: np.ndarray
+    el_fp: np.ndarray
+    el_ip: np.ndarray
+    cp_master: np.ndarray
+    cp_table: np.ndarray
+    cp_c0: np.ndarray
+    tables: tuple
+    ext_laws: tuple
+    table_coords: tuple  # (kind, idx) of every table coordinate used (for stroke sweeps)
+
+    @property
+    def arrays(self) -> tuple:
+        """Element/coupling/table arrays in the order of ``assemble_forces``."""
+        return (self.el_type, self.ea_kind, self.ea_idx, self.eb_kind, self.eb_idx, self.el_fp,
+                self.el_ip, self.cp_master, self.cp_table, self.cp_c0) + tuple(self.tables)
+
+    @classmethod
+    def from_model(cls, model: Model) -> "CompiledModel":
+        dof_index = {d.id: i for i, d in enumerate(model.dofs)}
+        in_index = {c.id: i for i, c in enumerate(model.inputs)}
+        cp_index = {c.id: i for i, c in enumerate(model.couplings)}
+        el_index = {e.id: i for i, e in enumerate(model.elements)}
+
+        def endpoint(cid):
+            if cid == GROUND:
+                return B.END_GROUND, 0
+            if cid in dof_index:
+                return B.END_DOF, dof_index[cid]
+            if cid in in_index:
+                return B.END_INPUT, in_index[cid]
+            return B.END_COUPLED, cp_index[cid]
+
+        tables: list = []
+        table_coords: list = []
+
+        def add_table(x, y, mode):
+            tables.append((np.asarray(x, float), np.asarray(y, float), mode))
+            return len(tables) - 1
+
+        cp_master = np.array([dof_index[c.master] for c in model.couplings], np.int64)
+        cp_table = np.zeros(len(model.couplings), np.int64)
+        cp_c0 = np.zeros(len(model.couplings))
+        for j, c in enumerate(model.couplings):
+            cp_table[j] = add_table(c.ratio_x, c.ratio, 0)
+            table_coords.append((B.END_DOF, dof_index[c.master], float(np.min(c.ratio_x)),
+                                 float(np.max(c.ratio_x))))
+        n_el = len(model.elements)
+        fp = np.zeros((n_el, B.N_FLOAT))
+        ip = np.full((n_el, B.N_INT), -1, np.int64)
+        ip[:, B.IP_HERTZ] = B.HERTZ_NONE
+        ip[:, B.IP_SQUEEZE] = 0
+        etype = np.zeros(n_el, np.int64)
+        ea_k = np.zeros(n_el, np.int64)
+        ea_i = np.zeros(n_el, np.int64)
+        eb_k = np.zeros(n_el, np.int64)
+        eb_i = np.zeros(n_el, np.int64)
+        ext_laws = []
+
+        def table_param(e, val, table_col, kind_col, idx_col):
+            """Store a float or a PositionTable; returns the constant part."""
+            if isinstance(val, PositionTable):
+                ip[e, table_col] = add_table(val.x, val.y, 0)
+                kind, idx = endpoint(val.over)
+                ip[e, kind_col] = kind
+                ip[e, idx_col] = idx
+                table_coords.append((kind, idx, float(val.x[0]), float(val.x[-1])))
+                return 0.0
+            return float(val)
+
+        for e, el in enumerate(model.elements):
+            etype[e] = B.ELEMENT_TYPES[el.type]
+            ea_k[e], ea_i[e] = endpoint(el.a)
+            eb_k[e], eb_i[e] = endpoint(el.b)
+            p = el.params
+            if el.type in ("spring_damper", "gap_contact"):
+                fp[e, B.FP_K] = table_param(e, p["stiffness"], B.IP_K_TABLE, B.IP_K_COORD_KIND,
+                                            B.IP_K_COORD_IDX)
+                fp[e, B.FP_Q] = float(p.get("damping_q") or 0.0)
+                fp[e, B.FP_C] = float(p.get("damping") or 0.0)
+                fp[e, B.FP_U0] = float(p.get("offset") or 0.0)
+                fp[e, B.FP_PRELOAD] = float(p.get("preload") or 0.0)
+            if el.type == "gap_contact":
+                fp[e, B.FP_GAP] = float(p["clearance_total"])
+                hz = p.get("hertz")
+                if hz is not None:
+                    if hz["law"] in ("point", "power"):
+                        ip[e, B.IP_HERTZ] = B.HERTZ_POINT
+                        fp[e, B.FP_HERTZ_K] = float(hz["coefficient"])
+                        fp[e, B.FP_HERTZ_N] = float(hz.get("exponent", 1.5))
+                    else:
+                        ip[e, B.IP_HERTZ] = B.HERTZ_TABLE
+                        rib = fp[e, B.FP_K] if fp[e, B.FP_K] > 0 else np.inf
+                        d, f = series_force_deflection_table(hz["force"], hz["stiffness"], rib)
+                        ip[e, B.IP_HERTZ_TABLE] = add_table(d, f, 1)
+                sq = p.get("squeeze_film")
+                if sq is not None:
+                    ip[e, B.IP_SQUEEZE] = 1
+                    fp[e, B.FP_ETA] = sq["viscosity"]
+                    fp[e, B.FP_LEN] = sq["length"]
+                    fp[e, B.FP_DIA] = sq["diameter"]
+                    fp[e, B.FP_HMIN] = sq["min_film_thickness"]
+                    fp[e, B.FP_FILM_SCALE] = sq.get("film_scale", 1.0)
+                    fp[e, B.FP_DAMP_SCALE] = sq.get("damping_scale", 1.0)
+            elif el.type == "coulomb_friction":
+                fp[e, B.FP_MU] = float(p["mu"])
+                fp[e, B.FP_FLS] = float(p.get("seal_force") or 0.0)
+                over = None
+                for key in ("normal_force", "normal_ratio"):
+                    if isinstance(p.get(key), PositionTable):
+                        if over is not None and p[key].over != over:
+                            raise MachdynInputError(
+                                "normal_force and normal_ratio tables must be over the same "
+                                "coordinate", file=model.source, field=f"elements[{e}].normal_ratio",
+                                fix=f"tabulate both over '{over}'")
+                        over = p[key].over
+                nf = p.get("normal_force")
+                if nf is not None:
+                    fp[e, B.FP_N0] = table_param(e, nf, B.IP_N_TABLE, B.IP_N_COORD_KIND,
+                                                 B.IP_N_COORD_IDX)
+                if p.get("normal_from") is not None:
+                    ip[e, B.IP_REF_ELEMENT] = el_index[p["normal_from"]]
+                    nr = p.get("normal_ratio")
+                    if isinstance(nr, PositionTable):
+                        table_param(e, nr, B.IP_RATIO_TABLE, B.IP_N_COORD_KIND, B.IP_N_COORD_IDX)
+                    elif nr is not None:
+                        ip[e, B.IP_RATIO_TABLE] = add_table([0.0, 1.0], [float(nr)] * 2, 0)
+            elif el.type == "external_force":
+                ip[e, B.IP_N_TABLE] = len(ext_laws)
+                ext_laws.append(p["law"])
+        obj = cls(model=model,
+                   mass=np.array([d.mass for d in model.dofs], float),
+                   w_init=np.array([d.position for d in model.dofs], float),
+                   v_init=np.array([d.velocity for d in model.dofs], float),
+                   el_type=etype, ea_kind=ea_k, ea_idx=ea_i, eb_kind=eb_k, eb_idx=eb_i,
+                   el_fp=fp, el_ip=ip, cp_master=cp_master, cp_table=cp_table, cp_c0=cp_c0,
+                   tables=build_tables(tables), ext_laws=tuple(ext_laws),
+                   table_coords=tuple(table_coords))
+        return obj.finish_couplings()
+
+    def finish_couplings(self):
+        """Offsets ``c0`` of the coupled coordinates: ``Y(x) = c0 + Z(x)``."""
+        from machdyn.elements._tables import table_integral
+        off, ln, tx, ty, tz, tm = self.tables
+        for j, c in enumerate(self.model.couplings):
+            self.cp_c0[j] = c.offset - table_integral.py_func(
+                int(self.cp_table[j]), c.reference, off, ln, tx, ty, tz, tm)
+        return self

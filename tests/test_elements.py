@@ -1,0 +1,112 @@
+"""Each element function against its closed form (Eqs. (1)-(3), Dalpiaz & Maggiore 1992)."""
+
+import numpy as np
+import pytest
+from scipy.integrate import quad
+from scipy.optimize import brentq
+
+from machdyn.elements import (coulomb_step_force, gap_contact_force, gap_penetration,
+                              hertz_series_force, series_force_deflection_table,
+                              squeeze_film_damping, squeeze_gap_damping)
+from machdyn.elements._tables import build_tables, table_integral, table_lookup
+
+
+def test_gap_penetration_and_force_follow_eq3_piecewise():
+    # Eq. (3): Fe1 = -k1(u + g/2) for u < -g/2, 0 inside, -k1(u - g/2) for u > g/2
+    g, k, c = 60e-6, 2.0e7, 0.0
+    for u, expected in ((-100e-6, -k * (-100e-6 + 30e-6)), (-29.9e-6, 0.0), (0.0, 0.0),
+                        (29.9e-6, 0.0), (45e-6, -k * (45e-6 - 30e-6))):
+        assert gap_contact_force(u, 0.0, g, k, c) == pytest.approx(expected, rel=1e-12, abs=1e-12)
+    assert gap_penetration(31e-6, g) == pytest.approx(1e-6, rel=1e-9)
+    # damper acts only in contact: open gap with velocity gives zero force
+    assert gap_contact_force(0.0, 3.0, g, k, 50.0) == 0.0
+    assert gap_contact_force(40e-6, 3.0, g, k, 50.0) == pytest.approx(-k * 10e-6 - 150.0)
+
+
+def test_squeeze_film_eq1_value_and_floor():
+    # Eq. (1): c' = 12 eta b (d/(4h))^1.5; eta 0.1 Pa s, b 13.2 mm, d 32 mm, h 10 um
+    eta, b, d = 0.1, 13.2e-3, 32e-3
+    expected = 12 * eta * b * (d / (4 * 10e-6)) ** 1.5
+    assert squeeze_film_damping(10e-6, eta, b, d, 1e-6) == pytest.approx(expected, rel=1e-12)
+    # below the floor h_min the coefficient is held at c(h_min)
+    assert squeeze_film_damping(1e-9, eta, b, d, 1e-6) == pytest.approx(
+        12 * eta * b * (d / 4e-6) ** 1.5, rel=1e-12)
+    # c ~ h^-3/2: halving h multiplies c by 2^1.5
+    assert squeeze_film_damping(5e-6, eta, b, d, 1e-7) / squeeze_film_damping(
+        10e-6, eta, b, d, 1e-7) == pytest.approx(2 ** 1.5, rel=1e-12)
+
+
+def test_squeeze_gap_uses_approached_side_and_reduction_scales():
+    eta, b, d, g = 0.1, 13.2e-3, 32e-3, 100e-6
+    i = 0.85
+    # u = +20 um moving +: approached side has h = g/2 - u = 30 um (model) -> h' = 30/i um
+    c = squeeze_gap_damping(20e-6, 1.0, g, eta, b, d, 1e-7, i, 1 / i ** 2)
+    assert c == pytest.approx(squeeze_film_damping(30e-6 / i, eta, b, d, 1e-7) / i ** 2, rel=1e-12)
+    # moving - : approached side h = u + g/2 = 70 um
+    c = squeeze_gap_damping(20e-6, -1.0, g, eta, b, d, 1e-7, i, 1 / i ** 2)
+    assert c == pytest.approx(squeeze_film_damping(70e-6 / i, eta, b, d, 1e-7) / i ** 2, rel=1e-12)
+
+
+def test_hertz_series_matches_root_of_deflection_split():
+    # total deflection d = (F/K)^(2/3) + F/k_r; solve for F independently with brentq
+    K, kr = 8.0e9, 5.0e7  # N/m^1.5, N/m
+    for d in (1e-8, 1e-6, 2e-5, 1e-4):
+        f_ref = brentq(lambda f: (f / K) ** (2 / 3) + f / kr - d, 0.0, kr * d)
+        f, kt, en = hertz_series_force(d, K, kr)
+        assert f == pytest.approx(f_ref, rel=1e-10)
+        # energy = integral of F over the total deflection (quadrature of the inverse)
+        en_ref = quad(lambda x: hertz_series_force(x, K, kr)[0], 0.0, d, epsabs=0, epsrel=1e-10)[0]
+        assert en == pytest.approx(en_ref, rel=1e-7)
+        # tangent = dF/dd by central difference
+        h = d * 1e-5
+        num = (hertz_series_force(d + h, K, kr)[0] - hertz_series_force(d - h, K, kr)[0]) / (2 * h)
+        assert kt == pytest.approx(num, rel=1e-6)
+    # series stiffness is always below the rib stiffness
+    assert hertz_series_force(1e-4, K, kr)[1] < kr
+
+
+def test_series_force_deflection_table_of_constant_stiffness_is_series_spring():
+    # constant k_h in series with k_r: d = F (1/k_h + 1/k_r) exactly
+    f = np.linspace(0, 1000.0, 5)
+    d, ff = series_force_deflection_table(f, np.full(5, 2e8), 5e7)
+    np.testing.assert_allclose(d, f * (1 / 2e8 + 1 / 5e7), rtol=1e-13)
+
+
+def test_table_lookup_and_exact_integral():
+    x = np.array([0.0, 1.0, 3.0])
+    y = np.array([1.0, 3.0, 2.0])
+    off, ln, tx, ty, tz, tm = build_tables([(x, y, 0), (x, y, 1)])
+    assert table_lookup(0, 2.0, off, ln, tx, ty, tm) == pytest.approx((2.5, -0.5))
+    assert table_lookup(0, 5.0, off, ln, tx, ty, tm) == pytest.approx((2.0, 0.0))  # held
+    assert table_lookup(1, 5.0, off, ln, tx, ty, tm) == pytest.approx((1.0, -0.5))  # extrapolated
+    # integral of the piecewise-linear y from 0 to 2: 2 (trapezoid 0..1) + 2.75 (1..2)
+    assert table_integral(0, 2.0, off, ln, tx, ty, tz, tm) == pytest.approx(2.0 + 2.75, rel=1e-14)
+    # held table integrates the held end value outside
+    assert table_integral(0, 4.0, off, ln, tx, ty, tz, tm) == pytest.approx(2 + 5.0 + 2.0, rel=1e-14)
+
+
+def test_coulomb_step_force_sticks_only_within_capacity():
+    gain = 1.5e-5 / 2.0  # 1.5 dt/m, dt = 1e-5 s, m = 2 kg
+    cap = 10.0
+    # slow free velocity: the holding force is within capacity -> stick, v_next = 0
+    f, st = coulomb_step_force(1e-5, gain, cap)
+    assert st == 1 and 1e-5 + gain * f == pytest.approx(0.0, abs=1e-18)
+    # fast slip: kinetic force -sign(v) cap
+    assert coulomb_step_force(0.2, gain, cap) == (-cap, 0)
+    assert coulomb_step_force(-0.2, gain, cap) == (cap, 0)
+
+
+def test_power_law_contact_in_series_matches_root_for_palmgren_exponent():
+    # Palmgren line contact n = 1/0.9: d = (F/K)^(1/n) + F/k_r solved independently
+    from machdyn.elements.hertz import palmgren_line_deflection
+    n = 1 / 0.9
+    d1 = palmgren_line_deflection(1000.0, 13.2e-3)
+    # Palmgren: 3.84e-5 * 1000^0.9 / 13.2^0.8 mm = 2.443 um
+    assert d1 == pytest.approx(2.4427e-6, rel=1e-4)
+    K, kr = 1000.0 / d1 ** n, 5.0e7
+    for d in (1e-7, 5e-6, 4e-5):
+        f_ref = brentq(lambda f: (f / K) ** (1 / n) + f / kr - d, 0.0, kr * d)
+        f, kt, en = hertz_series_force(d, K, kr, n)
+        assert f == pytest.approx(f_ref, rel=1e-10)
+        en_ref = quad(lambda x: hertz_series_force(x, K, kr, n)[0], 0.0, d, epsrel=1e-10)[0]
+        assert en == pytest.approx(en_ref, rel=1e-7)
