@@ -25,12 +25,13 @@ $(STAMP): environment.txt pyproject.toml
 reproduce: $(STAMP)
 	$(PY) -m machdyn reproduce --jobs $(JOBS)
 
+# Two workers (CI has 2 cores); --dist loadfile keeps each notebook in one kernel.
 test: $(STAMP)
-	MPLBACKEND=Agg $(PY) -m pytest -q -m "not slow" tests
-	MPLBACKEND=Agg $(PY) -m pytest -q --nbval-lax -p no:cacheprovider notebooks
+	MPLBACKEND=Agg $(PY) -m pytest -q -n $(JOBS) --dist loadfile -m "not slow" tests
+	MPLBACKEND=Agg $(PY) -m pytest -q -n $(JOBS) --dist loadfile --nbval-lax -p no:cacheprovider notebooks
 
 validate: $(STAMP)
-	MPLBACKEND=Agg $(PY) -m pytest -q -m slow tests
+	MPLBACKEND=Agg $(PY) -m pytest -q -n $(JOBS) -m slow tests
 
 bench: $(STAMP)
 	$(PY) benchmarks/run_all.py

@@ -8,6 +8,11 @@ check that rate on null recordings (:func:`calibrate_false_alarms`), and the met
 (:func:`nrmse`, :func:`effective_sample_size`). The report format is
 ``docs/diagnose.schema.json`` (:func:`build_report`, :func:`validate_report`); the method is
 ``docs/diagnose.md``.
+
+Stage 2: :func:`diagnose` — the hypothesis library (:mod:`machdyn.diagnose.hypotheses`,
+the issue's vocabulary), the refit on training cycles scored on held-out cycles
+(:func:`fit_candidate`), the decision (:func:`decide`) and the iteration, with
+``report.json`` / ``report.md`` and figures (:class:`DiagnosisResult`).
 """
 from ._metrics import *  # noqa: F401,F403
 from ._align import *  # noqa: F401,F403
@@ -15,3 +20,7 @@ from ._locate import *  # noqa: F401,F403
 from ._calibration import *  # noqa: F401,F403
 from ._report import *  # noqa: F401,F403
 from ._synthetic import *  # noqa: F401,F403
+from ._fit import CandidateFit, CyclePredictor, FitData, fit_candidate, prepare_fit_data, resolve_target  # noqa: F401,E501
+from ._decide import Decision, decide  # noqa: F401
+from ._diagnose import DiagnosisResult, DiagnosisStep, diagnose  # noqa: F401
+from .hypotheses import EFFECTS, HYPOTHESES, Hypothesis, Param, Place  # noqa: F401

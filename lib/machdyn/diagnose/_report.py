@@ -4,7 +4,7 @@ The schema is kept here as a Python dict and published unchanged as
 ``docs/diagnose.schema.json`` (a test asserts they are identical; regenerate the doc with
 ``python -c "import json, machdyn.diagnose._report as r; print(json.dumps(r.SCHEMA, indent=2))"``).
 Stage 1 fills ``verdict`` (from the mismatch alone), ``mismatch`` and ``nrmse_before``;
-``candidates``, ``best``, ``tied`` and ``sequence`` are filled by the hypothesis stages.
+``candidates``, ``best``, ``tied`` and ``sequence`` are filled by :func:`machdyn.diagnose.diagnose`.
 """
 from __future__ import annotations
 
@@ -36,9 +36,11 @@ SCHEMA = {
         "schema_version": {"const": SCHEMA_VERSION},
         "verdict": {"enum": list(VERDICTS),
                     "description": "missing_physics: a significant mismatch (best names the "
-                                   "physics, or null when no candidate explains it); "
+                                   "physics; null only in a locate-only report); "
                                    "no_significant_mismatch: nothing above the noise floor at the "
-                                   "stated false-alarm rate; ambiguous: tied candidates."},
+                                   "stated false-alarm rate, or nothing located earns its "
+                                   "parameters (mismatch.significant tells which); ambiguous: "
+                                   "tied candidates."},
         "tied": {"type": "array", "items": {"type": "string"}, "minItems": 2,
                  "description": "effects of the candidates that explain the mismatch equally well"},
         "recording": {"type": "object", "additionalProperties": False,
@@ -61,8 +63,13 @@ SCHEMA = {
         {"if": {"properties": {"verdict": {"const": "ambiguous"}}},
          "then": {"required": ["tied"]}},
         {"if": {"properties": {"verdict": {"const": "no_significant_mismatch"}}},
-         "then": {"properties": {"best": {"type": "null"},
-                                 "mismatch": {"properties": {"significant": {"const": False}}}}}},
+         "then": {"properties": {"best": {"type": "null"}}}},
+        {"if": {"properties": {"verdict": {"const": "no_significant_mismatch"},
+                               "candidates": {"maxItems": 0}},
+                "required": ["verdict", "candidates"]},
+         "then": {"properties": {"mismatch": {"properties": {"significant": {"const": False}}}}},
+         "description": "a located mismatch is 'no_significant_mismatch' only after candidates "
+                        "were tried and none earned its parameters"},
         {"if": {"properties": {"verdict": {"const": "missing_physics"}}},
          "then": {"properties": {"mismatch": {"properties": {"significant": {"const": True}}}}}},
     ],
@@ -119,6 +126,15 @@ SCHEMA = {
                 "n_cycles": {"type": ["integer", "null"]},
                 "cycle_frequency_hz": _NUM_OR_NULL,
                 "offset_deg": _NUM_OR_NULL}},
+        "where": {"type": "object", "additionalProperties": False,
+                  "properties": {"element": {"type": ["string", "null"]},
+                                 "dofs": {"type": "array", "items": {"type": "string"}},
+                                 "label": {"type": "string"},
+                                 "coordinate": {"type": "string"},
+                                 "orders": {"type": "array", "items": {"type": "integer"}},
+                                 "windows_s": {"type": "array", "items": _INTERVAL},
+                                 "windows_deg": {"type": "array", "items": _INTERVAL},
+                                 "bands_hz": {"type": "array", "items": _INTERVAL}}},
         "param": {
             "type": "object", "additionalProperties": False, "required": ["value", "std", "unit"],
             "properties": {"value": {"type": "number"}, "std": _NUM_OR_NULL,
@@ -129,16 +145,23 @@ SCHEMA = {
                          "heldout_nrmse_after", "bic_delta", "significance"],
             "properties": {
                 "effect": {"type": "string", "description": "hypothesis name, e.g. 'backlash'"},
-                "where": {"type": "object", "additionalProperties": False,
-                          "properties": {"element": {"type": ["string", "null"]},
-                                         "dofs": {"type": "array", "items": {"type": "string"}},
-                                         "windows_s": {"type": "array", "items": _INTERVAL},
-                                         "windows_deg": {"type": "array", "items": _INTERVAL},
-                                         "bands_hz": {"type": "array", "items": _INTERVAL}}},
+                "where": {"$ref": "#/$defs/where"},
                 "params": {"type": "object", "additionalProperties": {"$ref": "#/$defs/param"}},
                 "nrmse_before": {"type": "number", "minimum": 0},
                 "nrmse_after": {"type": "number", "minimum": 0},
+                "heldout_nrmse_before": {**_NUM_OR_NULL, "minimum": 0,
+                                         "description": "NRMSE of the base model on the "
+                                                        "held-out cycles"},
                 "heldout_nrmse_after": {**_NUM_OR_NULL, "minimum": 0},
+                "signature": {"type": "number", "minimum": 0, "maximum": 1,
+                              "description": "fingerprint score of the located residual "
+                                             "(orders candidates, never decides)"},
+                "n_params": {"type": "integer", "minimum": 0},
+                "description": {"type": "string"},
+                "error": {"type": ["string", "null"],
+                          "description": "why the candidate could not be simulated/fitted"},
+                "fit": {"type": "object", "properties": {"nfev": {"type": "integer"},
+                                                         "runtime_s": {"type": "number"}}},
                 "bic_delta": {"type": "number",
                               "description": "BIC(with effect) - BIC(without), with the "
                                              "effective sample size; negative favours the effect"},
@@ -153,6 +176,10 @@ SCHEMA = {
             "required": ["step", "effect", "nrmse_after", "bic_delta"],
             "properties": {"step": {"type": "integer", "minimum": 1},
                            "effect": {"type": "string"},
+                           "where": {"$ref": "#/$defs/where"},
+                           "p_value": {"type": "number", "minimum": 0, "maximum": 1},
+                           "stopped": {"type": "string",
+                                       "description": "why the iteration stopped after this step"},
                            "nrmse_after": {"type": "number", "minimum": 0},
                            "heldout_nrmse_after": {**_NUM_OR_NULL, "minimum": 0},
                            "bic_delta": {"type": "number"},
