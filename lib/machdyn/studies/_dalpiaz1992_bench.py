@@ -1,0 +1,461 @@
+"""The Dalpiaz & Maggiore (1992) virtual test bench: paper model, truth model, bench run.
+
+SYNTHETIC DATA standing in for the paper's unpublished measurements
+(docs/virtual-bench.md, docs/dalpiaz1992-reproduction.md):
+
+* :func:`paper_model` -- the paper's reduced 3-dof model (Fig. 4(b), Eq. (3), Table 1;
+  ``params/models/dalpiaz1992_3dof.yaml``) with the cam-roller backlash of a condition
+  (g1' = 30 um "sound", 125 um "increased", Sect. 3.2) and seeded cam-profile deviations;
+* :func:`truth_model` -- the richer mechanism of the bench (``params/models/
+  dalpiaz1992_truth.yaml``): the paper model plus a flexibly mounted tool (the measured
+  275-290 Hz resonance), a member-tip mode and larger profile deviations (the 1-4 kHz
+  vibrations);
+* :func:`run_bench` -- truth simulation at the bench simulation rate -> bearing forces ->
+  :class:`machdyn.bench.CaseStructure` -> case acceleration; output-member acceleration;
+  both through :class:`machdyn.bench.AcquisitionChain`; tach from the cam angle; a
+  synthetic :class:`machdyn.io.Recording` (optionally written as CSV + sidecar).
+
+Seeds: one integer ``seed`` per run; independent streams are derived from it with
+``numpy.random.SeedSequence([seed, stream])`` (model profile, truth profile, case noise,
+member noise). The condition is NOT part of any stream, so "sound" and "increased" with
+the same seed share profile deviations and noise: the bench is frozen and only g1 changes
+(Fig. 3).
+"""
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from machdyn.bench import (BENCH_PARAMS_FILE, BENCH_SOURCE, AcquisitionChain, CaseStructure,
+                           cam_angle_constant_speed, load_bench_params, tach_signal,
+                           tach_times_from_angle, write_bench_recording)
+from machdyn.errors import MachdynInputError
+from machdyn.io import Recording
+from machdyn.kinematics import ProfileDeviation, dalpiaz1992_cam_law
+from machdyn.models import Dof, Element, Input, Model, load_model, simulate
+from machdyn.models.laws import FunctionLaw
+from machdyn.models.reduction import reduce_lower_coordinate
+from machdyn.params import load_table
+from machdyn.paths import resolve
+
+__all__ = ["BenchRun", "paper_model", "truth_model", "run_bench", "bench_cam_input",
+           "bench_case_structure", "bearing_forces", "CONDITIONS", "MODEL_FILE",
+           "TRUTH_FILE", "TABLE1_FILE", "ADJUSTMENTS_FILE", "SETTLE_REVOLUTIONS"]
+
+MODEL_FILE = "params/models/dalpiaz1992_3dof.yaml"
+TRUTH_FILE = "params/models/dalpiaz1992_truth.yaml"
+TABLE1_FILE = "params/dalpiaz1992_table1.yaml"
+ADJUSTMENTS_FILE = "params/dalpiaz1992_model_adjustments.yaml"
+
+#: condition -> Table 1 symbol of the cam-roller backlash g1' (30 / 125 um)
+CONDITIONS = {"sound": "g1p_normal", "increased": "g1p_increased"}
+
+#: revolutions simulated before the record starts and discarded (start-up transient)
+SETTLE_REVOLUTIONS = 2
+
+_STREAMS = {"model_profile": 0, "truth_profile": 1, "case_noise": 2, "member_noise": 3}
+_CAM_INPUT = "machdyn.studies._dalpiaz1992_bench:bench_cam_input"
+_GRID = 2 ** 18            # fine angle grid of the profile deviation (points/revolution)
+
+
+def _stream_seed(seed: int, stream: str) -> int:
+    """Independent integer seed of one random stream of a bench run."""
+    return int(np.random.SeedSequence([int(seed), _STREAMS[stream]]).generate_state(1)[0])
+
+
+def _check_seed(seed):
+    if isinstance(seed, bool) or int(seed) != seed or seed < 0:
+        raise MachdynInputError(f"seed must be a non-negative integer, got {seed!r}",
+                                field="seed", fix="e.g. seed=0")
+    return int(seed)
+
+
+def _check_condition(condition):
+    if condition not in CONDITIONS:
+        raise MachdynInputError(f"unknown condition {condition!r}", field="condition",
+                                fix=f"use one of {', '.join(CONDITIONS)}")
+    return condition
+
+
+def _check_speed(speed_rpm):
+    rpm = float(speed_rpm)
+    if not math.isfinite(rpm) or rpm <= 0:
+        raise MachdynInputError(f"cam speed must be finite and > 0 rpm, got {speed_rpm!r}",
+                                field="speed_rpm", fix="e.g. 500 (paper: 260-500 rpm)")
+    return rpm
+
+
+# ---------------------------------------------------------------------- cam input
+@functools.lru_cache(maxsize=8)
+def _nominal_cam_law(speed_rpm):
+    return dalpiaz1992_cam_law(speed_rpm=speed_rpm)
+
+
+@functools.lru_cache(maxsize=16)
+def _deviation_grid(rms_m, correlation_deg, seed, min_harmonic, max_harmonic):
+    """(d, dd/dtheta, d2d/dtheta2) of a ProfileDeviation on a uniform grid of one rev."""
+    dev = ProfileDeviation(rms_m, correlation_deg, seed, min_harmonic=min_harmonic,
+                           max_harmonic=max_harmonic)
+    n0 = 2 * (2 ** int(math.ceil(math.log2(max_harmonic + 1))))       # > 2 max_harmonic
+    d0 = dev.evaluate(2 * np.pi * np.arange(n0) / n0)[0]
+    c = np.fft.rfft(d0)                   # exact: the deviation is band-limited below n0/2
+    n = np.arange(c.size)
+    out = []
+    for factor in (1.0, 1j * n, -(n * n).astype(float)):
+        spec = np.zeros(_GRID // 2 + 1, complex)
+        spec[:c.size] = c * factor
+        g = np.fft.irfft(spec, _GRID) * (_GRID / n0)
+        out.append(np.append(g, g[0]))    # closed grid for interpolation
+    return tuple(out)
+
+
+def bench_cam_input(t_s, speed_rpm: float = 500.0, deviation_rms_um: float = 0.0,
+                    correlation_deg: float = 0.25, seed: int = 0, lever_ratio: float = 0.85,
+                    min_harmonic: int = 60, max_harmonic: int = 1200):
+    """Cam-imposed x0(t) with profile deviations, fast (a model-file ``law: function``).
+
+    Same law as :func:`machdyn.kinematics.dalpiaz1992_cam_input` (the reconstructed
+    modified-sine cam law plus a seeded :class:`machdyn.kinematics.ProfileDeviation`
+    applied to x0 = z0 i, Eq. (2), Dalpiaz & Maggiore 1992), but the deviation (a
+    trigonometric polynomial in the cam angle) is evaluated once per revolution on a
+    2^18-point grid (exact Fourier coefficients, then exact derivatives) and linearly
+    interpolated: relative error below (pi/218)^2/8 = 2.6e-5 at the highest harmonic 1200,
+    some 100x faster for a bench run than the direct sum.
+
+    Parameters
+    ----------
+    t_s : array_like
+        Times [s] (t = 0: cam angle 0, in the bottom dwell).
+    speed_rpm : float
+        Cam speed [rev/min].
+    deviation_rms_um : float
+        RMS of the deviation on the cam surface (coordinate z0) [um]; 0 = nominal profile.
+    correlation_deg, seed, min_harmonic, max_harmonic
+        See :class:`machdyn.kinematics.ProfileDeviation`.
+    lever_ratio : float
+        i = R2/R1 (Table 1: 0.85); the deviation on x0 is i times that on z0.
+
+    Returns
+    -------
+    (x0, v0, a0) : tuple of numpy.ndarray
+        [m], [m/s], [m/s^2].
+    """
+    t = np.asarray(t_s, float)
+    law = _nominal_cam_law(float(speed_rpm))
+    x, v, a = (np.asarray(q, float) for q in law.sample(t, nominal=True))
+    if deviation_rms_um > 0:
+        grids = _deviation_grid(float(deviation_rms_um) * 1e-6 * float(lever_ratio),
+                                float(correlation_deg), int(seed), int(min_harmonic),
+                                int(max_harmonic))
+        om = law.omega_rad_s
+        pos = np.mod(om * t / (2 * np.pi), 1.0) * _GRID
+        k = np.minimum(pos.astype(np.int64), _GRID - 1)
+        w = pos - k
+        d = [g[k] * (1 - w) + g[k + 1] * w for g in grids]
+        x, v, a = x + d[0], v + d[1] * om, a + d[2] * om * om
+    return x, v, a
+
+
+# ---------------------------------------------------------------------- models
+@functools.lru_cache(maxsize=1)
+def _base_model() -> Model:
+    return load_model(resolve(MODEL_FILE))
+
+
+@functools.lru_cache(maxsize=4)
+def _table(path):
+    return load_table(resolve(path))
+
+
+def _reduced_backlash(condition) -> float:
+    t1 = _table(TABLE1_FILE)
+    return float(reduce_lower_coordinate(t1[CONDITIONS[condition]], t1["i"]))
+
+
+def _with_cam(model: Model, *, speed_rpm, deviation_rms_m, correlation_rad, seed) -> Model:
+    i = float(_table(TABLE1_FILE)["i"])
+    law = FunctionLaw(target=_CAM_INPUT,
+                      args={"speed_rpm": float(speed_rpm),
+                            "deviation_rms_um": float(deviation_rms_m) * 1e6,
+                            "correlation_deg": math.degrees(correlation_rad),
+                            "seed": int(seed), "lever_ratio": i})
+    inputs = tuple(Input(inp.id, inp.kind, law) if inp.id == "x0" else inp
+                   for inp in model.inputs)
+    new = dataclasses.replace(model, inputs=inputs)
+    new.validate()
+    return new
+
+
+def paper_model(condition: str = "sound", *, speed_rpm: float = 500.0, seed: int = 0) -> Model:
+    """The paper's 3-dof model for a backlash condition (Fig. 4(b), Eq. (3), Table 1).
+
+    ``params/models/dalpiaz1992_3dof.yaml`` with the cam-roller backlash g1 = g1' i
+    (Eq. (2)) of the condition and the cam input at ``speed_rpm`` with the model's
+    "small random deviations" of the cam profile (Sect. 3.1; RMS and correlation from
+    ``params/dalpiaz1992_model_adjustments.yaml``), seeded.
+
+    Parameters
+    ----------
+    condition : {"sound", "increased"}
+        g1' = 30 um (sound) or 125 um (artificially increased backlash), Table 1.
+    speed_rpm : float
+        Cam speed [rev/min] (paper: 500; tests 260-500).
+    seed : int
+        Run seed; the profile deviation uses its "model_profile" stream (the same for both
+        conditions).
+
+    Returns
+    -------
+    machdyn.models.Model
+        Dofs x1, x2, y3; input x0; elements cam_roller, lever, rod, guide_friction.
+    """
+    condition = _check_condition(condition)
+    rpm = _check_speed(speed_rpm)
+    seed = _check_seed(seed)
+    adj = _table(ADJUSTMENTS_FILE)
+    m = _with_cam(_base_model(), speed_rpm=rpm, deviation_rms_m=adj["deviation_rms"],
+                  correlation_rad=adj["deviation_correlation"],
+                  seed=_stream_seed(seed, "model_profile"))
+    return m.with_params("cam_roller", clearance_total=_reduced_backlash(condition))
+
+
+def truth_model(condition: str = "sound", *, speed_rpm: float = 500.0, seed: int = 0) -> Model:
+    """The bench's truth mechanism: the paper model plus what the real machine has.
+
+    Edits of ``params/models/dalpiaz1992_truth.yaml`` (every value reconstructed) applied
+    to :func:`paper_model`: the tool taken out of m3 and flexibly mounted on y3 (dof
+    ``tool``, element ``tool_mount``: the measured 275-290 Hz resonance, Sect. 3.2), the
+    member-tip mode (dof ``member_tip``, element ``tip_mount``, 1-4 kHz) carrying the
+    output-member accelerometer, and the truth cam-profile deviations (larger RMS, the
+    "truth_profile" seed stream).
+
+    Parameters
+    ----------
+    condition : {"sound", "increased"}
+    speed_rpm : float
+        Cam speed [rev/min].
+    seed : int
+        Run seed (profile deviations of the truth: stream "truth_profile").
+
+    Returns
+    -------
+    machdyn.models.Model
+        Dofs x1, x2, y3, tool, member_tip.
+    """
+    m = paper_model(condition, speed_rpm=speed_rpm, seed=seed)
+    tr = _table(TRUTH_FILE)
+    m = _with_cam(m, speed_rpm=float(speed_rpm), deviation_rms_m=tr["deviation_rms"],
+                  correlation_rad=tr["deviation_correlation"],
+                  seed=_stream_seed(int(seed), "truth_profile"))
+    m3 = m.dof("y3").mass
+    m_rigid = m3 - tr["tool_mass"] - tr["tip_mass"]
+    m = m.with_params("y3", mass=m_rigid)
+    m = m.with_dof(Dof("tool", "translational", tr["tool_mass"]),
+                   Element("tool_mount", "spring_damper", "y3", "tool",
+                           {"stiffness": tr["tool_stiffness"],
+                            "damping_q": tr["tool_damping_q"]}))
+    m = m.with_dof(Dof("member_tip", "translational", tr["tip_mass"]),
+                   Element("tip_mount", "spring_damper", "y3", "member_tip",
+                           {"stiffness": tr["tip_stiffness"],
+                            "damping_q": tr["tip_damping_q"]}))
+    return dataclasses.replace(m, name="dalpiaz1992_truth",
+                               description="virtual-bench truth mechanism (SYNTHETIC): "
+                                           "paper 3-dof model + " + TRUTH_FILE)
+
+
+# ---------------------------------------------------------------------- bench
+def bench_case_structure(params=None) -> CaseStructure:
+    """The bench case structure (``params/dalpiaz1992_bench.yaml``, calibrated masses)."""
+    return CaseStructure.from_params(load_bench_params() if params is None else params)
+
+
+def bearing_forces(result, model: Model) -> dict:
+    """Bearing forces of the mechanism that load the case [N], from a simulation.
+
+    * ``lever_pin``: force on the lever pivot pin, (1 + i) F2 with F2 the condensed lever
+      element force: the pin carries (1 + i) times the force at the upper lever end
+      (first-class lever, the (1 + i)^2 compliance term of Eq. (2), Dalpiaz & Maggiore
+      1992);
+    * ``guide``: normal force of the prismatic pair, N = F_rod tan(psi(x2)) (signed; the
+      rod is a two-force member, Sect. 3.1 and docs/reconstruction-dalpiaz1992.md).
+
+    Parameters
+    ----------
+    result : machdyn.models.SimulationResult
+    model : machdyn.models.Model
+        The simulated model (paper or truth).
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``{"lever_pin": ..., "guide": ...}`` at the result's time samples [N].
+    """
+    i = float(_table(TABLE1_FILE)["i"])
+    tan_psi = _table(ADJUSTMENTS_FILE)["tan_rod_angle_of_x2"]
+    x2 = result.coordinate("x2")
+    return {"lever_pin": (1.0 + i) * result.force("lever"),
+            "guide": result.force("rod") * np.interp(x2, tan_psi.x, tan_psi.y)}
+
+
+@dataclass(frozen=True, eq=False)
+class BenchRun:
+    """One virtual-bench run (SYNTHETIC).
+
+    Attributes
+    ----------
+    recording : machdyn.io.Recording
+        ``synthetic=True``; channels ``case_acc`` [m/s^2] (case accelerometer next to the
+        lever bearing), ``member_acc`` [m/s^2] (output member, dof ``y3``), ``tach`` [V]
+        (role tach); ``fs_hz`` = bench ``fs_recording``; ``time_s`` from 0.
+    true_case_acc, true_member_acc : numpy.ndarray
+        Noise-free true accelerations at the recording instants (every D-th simulation
+        sample, no anti-alias filter) [m/s^2].
+    time_s : numpy.ndarray
+        Recording times [s] (0 = first recorded sample).
+    speed_rpm : float
+    condition : str
+    seed : int
+    revolution_start_s : numpy.ndarray
+        True times [s] at which the cam passes the tach position (0 deg, bottom of the
+        stroke) inside the record.
+    params_files : list of str
+        Repo-relative parameter files used (provenance).
+    forces : dict of str to numpy.ndarray
+        True bearing forces ``lever_pin``, ``guide`` at the recording instants [N].
+    info : dict
+        ``fs_simulation_hz``, ``dt_s``, ``settle_revolutions``, ``record_start_s`` (time
+        of the first recorded sample in the simulation), acquisition infos, path written.
+    """
+
+    recording: Recording
+    true_case_acc: np.ndarray
+    true_member_acc: np.ndarray
+    time_s: np.ndarray
+    speed_rpm: float
+    condition: str
+    seed: int
+    revolution_start_s: np.ndarray
+    params_files: list
+    forces: dict = field(default_factory=dict)
+    info: dict = field(default_factory=dict)
+
+
+def run_bench(condition: str = "sound", *, speed_rpm: float = 500.0, n_revolutions: int = 20,
+              seed: int = 0, write_to=None, settle_revolutions: int = SETTLE_REVOLUTIONS
+              ) -> BenchRun:
+    """Run the virtual test bench once (SYNTHETIC recording).
+
+    The truth mechanism (:func:`truth_model`) is simulated at the bench simulation rate
+    ``fs_simulation`` (102.4 kHz) for ``settle_revolutions + n_revolutions`` cam
+    revolutions; its bearing forces (:func:`bearing_forces`) drive the case structure
+    (:func:`bench_case_structure`); the case acceleration and the output-member
+    acceleration go through their acquisition chains (``case_acc``, ``member_acc`` of
+    ``params/dalpiaz1992_bench.yaml``); the tach is sampled from the true cam angle. The
+    first ``settle_revolutions`` are then discarded from every channel (mechanism,
+    case, filters and AC coupling all run through them).
+
+    Parameters
+    ----------
+    condition : {"sound", "increased"}
+        Cam-roller backlash g1' = 30 / 125 um (Table 1, Sect. 3.2).
+    speed_rpm : float
+        Constant cam speed [rev/min] (paper: 500; tests 260-500).
+    n_revolutions : int
+        Recorded revolutions (>= 1). 20 at 500 rpm = 2.4 s.
+    seed : int
+        Run seed: profile deviations and noise (same seed -> identical recording; the
+        condition does not enter any random stream).
+    write_to : str or Path, optional
+        Also write the recording as CSV + JSON sidecar (``write_bench_recording``).
+    settle_revolutions : int
+        Revolutions simulated and discarded before the record (default 2: the mechanism
+        starts at rest in the middle of its backlashes and the first rise settles it on
+        its periodic motion; the revolution-to-revolution change of the case signal is
+        at the noise level from the 2nd revolution on, tests/test_study_bench.py).
+
+    Returns
+    -------
+    BenchRun
+    """
+    condition = _check_condition(condition)
+    rpm = _check_speed(speed_rpm)
+    seed = _check_seed(seed)
+    if int(n_revolutions) != n_revolutions or n_revolutions < 1:
+        raise MachdynInputError(f"n_revolutions must be an integer >= 1, got {n_revolutions!r}",
+                                field="n_revolutions", fix="e.g. 20")
+    if int(settle_revolutions) != settle_revolutions or settle_revolutions < 0:
+        raise MachdynInputError(f"settle_revolutions must be an integer >= 0, got "
+                                f"{settle_revolutions!r}", field="settle_revolutions",
+                                fix="e.g. 2")
+    p = load_bench_params()
+    fs_sim, fs_rec = float(p["fs_simulation"]), float(p["fs_recording"])
+    dec = int(round(fs_sim / fs_rec))
+    period = 60.0 / rpm
+    # first recorded sample: the first recording instant at or after the settle time
+    k0 = int(math.ceil(settle_revolutions * period * fs_rec - 1e-9))
+    n_rec = int(math.floor(n_revolutions * period * fs_rec + 1e-9))
+    n_sim = (k0 + n_rec) * dec
+    model = truth_model(condition, speed_rpm=rpm, seed=seed)
+    res = simulate(model, (n_sim + 2) / fs_sim, output_rate_hz=fs_sim)
+    t_sim = res.time_s[:n_sim]
+    forces = {k: v[:n_sim] for k, v in bearing_forces(res, model).items()}
+    case = bench_case_structure(p)
+    a_case = case.response(forces, fs_sim)["case"]
+    a_member = res.coordinate("member_tip", "acceleration")[:n_sim]
+    case_chain = AcquisitionChain.from_params(p, "case_acc")
+    mem_chain = AcquisitionChain.from_params(p, "member_acc")
+    rec_case, _, info_case = case_chain.record(a_case, fs_sim,
+                                               seed=_stream_seed(seed, "case_noise"))
+    rec_mem, _, info_mem = mem_chain.record(a_member, fs_sim,
+                                            seed=_stream_seed(seed, "member_noise"))
+    sl = slice(k0, k0 + n_rec)
+    t0 = k0 / fs_rec
+    time_s = np.arange(n_rec) / fs_rec
+    theta_sim = cam_angle_constant_speed(t_sim, rpm)
+    tach = tach_signal(time_s + t0, theta_sim, angle_time_s=t_sim,
+                       position_deg=math.degrees(p["tach_position"]),
+                       pulse_width_deg=math.degrees(p["tach_pulse_width"]),
+                       edge_width_deg=math.degrees(p["tach_edge_width"]),
+                       amplitude_v=p["tach_amplitude"])
+    rev = tach_times_from_angle(theta_sim, t_sim, position_deg=math.degrees(p["tach_position"]))
+    rev = rev[(rev >= t0 - 1e-12) & (rev < t0 + n_rec / fs_rec)] - t0
+    g1p = _table(TABLE1_FILE)[CONDITIONS[condition]]
+    notes = (f"truth mechanism {TRUTH_FILE} on {MODEL_FILE}; condition {condition} "
+             f"(g1' = {g1p * 1e6:.0f} um); {rpm:g} rpm; {settle_revolutions} settle "
+             f"revolution(s) discarded")
+    channels = {"case_acc": (rec_case[sl], "acceleration", "m/s^2", None),
+                "member_acc": (rec_mem[sl], "acceleration", "m/s^2", "y3")}
+    written = None
+    if write_to is not None:
+        written = write_bench_recording(write_to, channels, fs_rec, tach=tach, speed_rpm=rpm,
+                                        notes=notes, seed=seed, params_sha256=p.sha256)
+    recording = _recording(channels, fs_rec, tach, rpm, notes, seed, p.sha256)
+    info = {"fs_simulation_hz": fs_sim, "dt_s": res.info["dt_s"],
+            "settle_revolutions": int(settle_revolutions), "record_start_s": t0,
+            "decimation": dec, "case_acquisition": info_case, "member_acquisition": info_mem,
+            "written": written}
+    return BenchRun(recording=recording, true_case_acc=a_case[::dec][sl].copy(),
+                    true_member_acc=a_member[::dec][sl].copy(), time_s=time_s,
+                    speed_rpm=rpm, condition=condition, seed=seed, revolution_start_s=rev,
+                    params_files=[MODEL_FILE, TABLE1_FILE, ADJUSTMENTS_FILE, TRUTH_FILE,
+                                  BENCH_PARAMS_FILE],
+                    forces={k: v[::dec][sl].copy() for k, v in forces.items()}, info=info)
+
+
+def _recording(channels, fs_hz, tach, rpm, notes, seed, sha) -> Recording:
+    """The in-memory twin of what :func:`write_bench_recording` writes."""
+    data = {k: v[0] for k, v in channels.items()}
+    quantities = {k: v[1] for k, v in channels.items()}
+    units = {k: v[2] for k, v in channels.items()}
+    dofs = {k: v[3] for k, v in channels.items()}
+    data["tach"], quantities["tach"], units["tach"] = tach, "voltage", "V"
+    provenance = (f"SYNTHETIC DATA - machdyn virtual test bench, not a measurement. "
+                  f"seed={int(seed)}; bench params sha256={sha.lower()}. {notes}")
+    return Recording.from_arrays(float(fs_hz), data, quantities=quantities, synthetic=True,
+                                 source=BENCH_SOURCE, units=units, dofs=dofs,
+                                 roles={"tach": "tach"}, speed_hz=rpm / 60.0,
+                                 tach_channel="tach", notes=provenance)

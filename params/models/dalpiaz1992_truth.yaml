@@ -1,0 +1,93 @@
+# The virtual bench's "truth" mechanism for Dalpiaz & Maggiore (1992): the paper's reduced
+# 3-dof model (params/models/dalpiaz1992_3dof.yaml, loaded unchanged) plus what the paper
+# reports the real machine has and its model lacks (Sect. 3.2). This file holds ONLY the
+# differences; machdyn.studies.truth_model() loads the 3-dof model and applies them with
+# Model.with_params / Model.with_dof (no copy of the model file). Every value is a
+# reconstruction (the paper does not say where the measured 275-290 Hz resonance or the
+# 1-4 kHz vibrations come from). Data produced with it are SYNTHETIC.
+table: dalpiaz1992_truth
+paper: dalpiaz1992
+title: "machdyn virtual bench truth mechanism: edits applied to the paper's 3-dof model"
+citation: "G. Dalpiaz, A. Maggiore, Monitoring automatic machines, Mechanical Systems and Signal Processing 6(6), 1992, 517-534 (truth mechanism reconstructed by machdyn; not in the paper)"
+notes: >-
+  Base model: params/models/dalpiaz1992_3dof.yaml. Edits (machdyn.studies.truth_model):
+  (1) the tooling carried by the translating member is taken out of the rigid m3 and
+  attached to y3 through a flexible mount (new dof 'tool', element 'tool_mount',
+  spring_damper y3 -> tool, c = q k with the model's q): m3 -> m3 - tool_mass. This
+  gives the measured second resonance at 275-290 Hz (Sect. 3.2, Figs 7(b), 8(b)) while
+  the total translating mass, hence fn1 ~ 140 Hz, is kept. (2) the truth cam profile
+  carries larger machining deviations than the model's (deviation_rms 1 um in
+  dalpiaz1992_model_adjustments.yaml), drawn from an independent seed stream, for the
+  "superimposed high frequency vibrations of quite large amplitude" of Figs 5(b), 6(b)
+  spreading over 1-4 kHz (Sect. 3.2). (3) a stiff local mode of the member tip (new dof
+  'member_tip', element 'tip_mount') inside 1-4 kHz, where the output-member
+  accelerometer sits, so the measured member acceleration has 1-4 kHz content of its
+  own, as in the measured spectra. Modal check: tests/test_study_bench.py.
+values:
+  tool_mass:
+    value: 0.30
+    unit: kg
+    symbol: "m_t"
+    source: >-
+      reconstructed - part of the paper's m3 = 2.165 kg ('the translating components',
+      Sect. 3.1) that is in reality a flexibly clamped tool/gripper; 14 % of m3 is a
+      plausible share for the tooling of an automatic-machine slide. The rigid part
+      becomes m3 - m_t = 1.865 kg, so the mass moving with y3 below 275 Hz stays that of
+      the paper (fn1 stays near 140 Hz)
+  tool_stiffness:
+    value: 0.78
+    unit: MN/m
+    symbol: "k_t"
+    source: >-
+      reconstructed - chosen so the tool mode of the whole truth mechanism, linearised over
+      the stroke (gaps closed, Hertz rigid), lies in 275-290 Hz, the measured second
+      resonance the model lacks (Sect. 3.2, Figs 7(b), 8(b)): 282.5-283.6 Hz. The tool
+      alone on a rigid member would ring at sqrt(k_t/m_t)/2pi = 257 Hz; coupling with the
+      140 Hz member mode below it pushes the mode up by 10 %. fn1 becomes 135.9-146.8 Hz
+      (paper model 139.4-151.4 Hz)
+  tool_damping_q:
+    value: 5.8e-5
+    unit: s
+    symbol: "q_t"
+    source: >-
+      reconstructed - the model's own proportionality constant q of Table 1 (c = q k):
+      zeta = q omega/2 = 5 % at 280 Hz, the width of the measured 275-290 Hz range
+  tip_mass:
+    value: 0.04
+    unit: kg
+    symbol: "m_tip"
+    source: >-
+      reconstructed - the member tip carrying the output-member accelerometer (Sect. 3.2:
+      'mounting an accelerometer on the translating member'), a small local mass
+  tip_stiffness:
+    value: 9.0
+    unit: MN/m
+    symbol: "k_tip"
+    source: >-
+      reconstructed - local bending/axial mode of the member tip at
+      sqrt(k/m)/2pi = 2.4 kHz, inside the 1-4 kHz band of the measured high-frequency
+      vibrations (Sect. 3.2); lightly damped (see tip_damping_q)
+  tip_damping_q:
+    value: 2.0e-6
+    unit: s
+    symbol: "q_tip"
+    source: >-
+      reconstructed - zeta = q omega/2 = 1.5 % at 2.4 kHz (a local steel mode; the model's
+      q = 5.8e-5 s would give 44 %, overdamped, which is why the paper's model does not
+      show such a mode)
+  deviation_rms:
+    value: 2.0
+    unit: um
+    symbol: "sigma_dev"
+    source: >-
+      reconstructed - RMS of the random machining deviation of the real cam surface
+      (coordinate z0); twice the model's 1 um (dalpiaz1992_model_adjustments.yaml)
+      because the measured patterns show high-frequency vibrations 'of quite large
+      amplitude' (Sect. 3.2) that the model's 'small random deviations' only resemble
+  deviation_correlation:
+    value: 0.25
+    unit: deg
+    symbol: "l_dev"
+    source: >-
+      reconstructed - same correlation length as the model's deviation (harmonics 60-1200
+      kept, most power at 1-4 kHz at 500 rpm)

@@ -1,0 +1,199 @@
+"""Virtual bench of Dalpiaz & Maggiore (1992): paper model, truth model, bench runs (SYNTHETIC).
+
+Reference values: Table 1 / Sect. 3.2 of the paper (natural-frequency ranges, the measured
+275-290 Hz resonance), an independent evaluation of the cam-profile deviation (the
+kinematics module's direct harmonic sum), the acquisition chain's own realised frequency
+response and noise specification, and the true cam angle (tach).
+"""
+import math
+
+import numpy as np
+import pytest
+
+from machdyn.bench import AcquisitionChain, load_bench_params
+from machdyn.errors import MachdynInputError
+from machdyn.io import load_recording
+from machdyn.kinematics import dalpiaz1992_cam_input
+from machdyn.models import natural_frequencies_over_stroke, simulate
+from machdyn.signal import band_mean_psd, psd_welch, tach_edge_times
+from machdyn.studies import bench_cam_input, paper_model, run_bench, truth_model
+
+FS_REC = 12800.0
+D = 8          # 102.4 kHz simulation / 12.8 kHz recording
+
+
+@pytest.fixture(scope="module")
+def sound3():
+    return run_bench("sound", n_revolutions=3, seed=3)
+
+
+@pytest.fixture(scope="module")
+def increased3():
+    return run_bench("increased", n_revolutions=3, seed=3)
+
+
+def test_fast_cam_input_equals_direct_harmonic_sum():
+    # the bench's grid evaluation of the profile deviation vs the kinematics module's
+    # direct sum over harmonics 60-1200 at 1500 random (off-grid) times over 3 revolutions
+    # at 437 rpm. Linear interpolation on 2^18 points/rev: relative error at the top
+    # harmonic <= (pi/218)^2/8 = 2.6e-5 of its amplitude; tolerance 1e-4 of the max.
+    t = np.sort(np.random.default_rng(5).uniform(0.0, 3 * 60 / 437, 1500))
+    args = dict(speed_rpm=437.0, deviation_rms_um=1.7, correlation_deg=0.25, seed=11)
+    fast = bench_cam_input(t, **args)
+    direct = dalpiaz1992_cam_input(t, **args)
+    nominal = bench_cam_input(t, speed_rpm=437.0)
+    for f, d, n in zip(fast, direct, nominal):
+        dev = d - n
+        assert np.max(np.abs(dev)) > 0                       # the deviation is really there
+        assert np.max(np.abs(f - d)) <= 1e-4 * np.max(np.abs(dev))
+
+
+def test_truth_has_the_measured_second_resonance_and_keeps_fn1():
+    # Sect. 3.2: the measured spectra show a second resonance at 275-290 Hz absent from the
+    # model; the first one "corresponds to the numerical one" (~140 Hz). Linearised modes
+    # over the stroke (21 positions of x2).
+    _, f_truth = natural_frequencies_over_stroke(truth_model("sound"), "x2", 21)
+    _, f_paper = natural_frequencies_over_stroke(paper_model("sound"), "x2", 21)
+    in_band = (f_truth >= 275.0) & (f_truth <= 290.0)
+    assert np.all(in_band.sum(axis=1) == 1)                  # one mode there at every position
+    assert not np.any((f_paper > 200.0) & (f_paper < 400.0))  # the paper model has none
+    # fn1 within 10 % of Table 1's 135-145 Hz (the issue's criterion) at every position,
+    # and 0-4 % below the paper model's fn1: below its own resonance the flexibly mounted
+    # tool (0.30 kg, uncoupled 257 Hz) adds m_t r^2/(1 - r^2) = 0.13 kg of effective mass at
+    # r = 140/257, i.e. about -2.6 % on fn1 (measured -2.5 ... -3.0 %)
+    assert np.all((f_truth[:, 0] > 0.9 * 135.0) & (f_truth[:, 0] < 1.1 * 145.0))
+    ratio = f_truth[:, 0] / f_paper[:, 0]
+    assert np.all((ratio > 0.96) & (ratio < 1.0))
+    # a member-tip mode inside the 1-4 kHz band of high-frequency vibration (Sect. 3.2)
+    assert np.all(np.any((f_truth > 2000.0) & (f_truth < 4000.0) & (f_truth > f_paper[:, -1:] * 1.2),
+                         axis=1))
+
+
+def test_conditions_set_table1_backlash_and_share_the_bench():
+    # Table 1: g1' = 30 / 125 um; reduced g1 = g1' i (Eq. (2)), i = 0.85
+    s, b = truth_model("sound", seed=4), truth_model("increased", seed=4)
+    assert s.element("cam_roller").params["clearance_total"] == pytest.approx(30e-6 * 0.85, rel=1e-12)
+    assert b.element("cam_roller").params["clearance_total"] == pytest.approx(125e-6 * 0.85, rel=1e-12)
+    t = np.linspace(0.0, 0.24, 5001)
+    xs, xb = s.inputs[0].law.evaluate(t), b.inputs[0].law.evaluate(t)
+    assert all(np.array_equal(p, q) for p, q in zip(xs, xb))   # same profile deviations
+    other = truth_model("sound", seed=5).inputs[0].law.evaluate(t)
+    assert np.max(np.abs(other[2] - xs[2])) > 10.0                # another seed: other profile [m/s^2]
+    # the truth's profile is not the model's (independent stream, larger RMS)
+    xm = paper_model("sound", seed=4).inputs[0].law.evaluate(t)
+    assert np.std(xs[0] - xm[0]) > 1e-7
+
+
+def test_same_seed_identical_recording_and_shared_noise(sound3, increased3):
+    again = run_bench("sound", n_revolutions=3, seed=3)
+    for name in ("case_acc", "member_acc", "tach"):
+        assert np.array_equal(again.recording[name], sound3.recording[name])
+    # condition is not part of any random stream: same noise seeds, different signals
+    for key in ("case_acquisition", "member_acquisition"):
+        assert sound3.info[key].seed == increased3.info[key].seed
+    assert not np.array_equal(sound3.true_case_acc, increased3.true_case_acc)
+    other = run_bench("sound", n_revolutions=3, seed=4)
+    assert other.info["case_acquisition"].seed != sound3.info["case_acquisition"].seed
+
+
+def test_recording_is_labelled_synthetic_with_si_units(sound3, tmp_path):
+    rec = sound3.recording
+    assert rec.synthetic is True
+    assert "synthetic" in rec.source.lower()
+    assert rec.fs_hz == FS_REC and rec.tach_channel == "tach"
+    assert rec.speed_hz == pytest.approx(500.0 / 60.0)
+    assert rec.channels["case_acc"].unit == "m/s^2"
+    assert rec.channels["member_acc"].unit == "m/s^2"
+    assert rec.channels["tach"].unit == "V"
+    assert rec.n_samples == 3 * 1536                         # 3 x 0.12 s at 12.8 kHz
+    path = run_bench("sound", n_revolutions=3, seed=3, write_to=tmp_path / "b.csv").info["written"]
+    back = load_recording(path)
+    assert back.synthetic is True and "SYNTHETIC" in back.meta["notes"]
+    for name in ("case_acc", "member_acc", "tach"):
+        np.testing.assert_allclose(back[name], rec[name], rtol=1e-9, atol=1e-12)
+
+
+def test_tach_edges_at_true_revolution_starts_within_a_sample():
+    # 437 rpm: 1757.4 recording samples per revolution (non-integer), record start not
+    # on a revolution start. True revolution starts: cam angle = 0 mod 360 deg, i.e.
+    # k * 60/437 s in simulation time.
+    rpm = 437.0
+    run = run_bench("sound", speed_rpm=rpm, n_revolutions=4, seed=1)
+    true = run.revolution_start_s
+    period = 60.0 / rpm
+    k = np.round((true + run.info["record_start_s"]) / period)
+    np.testing.assert_allclose(true + run.info["record_start_s"], k * period, atol=1e-9)
+    assert true.size == 4 or true.size == 3
+    edges = tach_edge_times(run.recording["tach"], run.recording.fs_hz)
+    assert edges.size == true.size
+    assert np.max(np.abs(edges - true)) < 1.0 / FS_REC
+
+
+def test_settle_revolutions_remove_the_start_up_transient():
+    # without settling, revolution 1 differs from revolution 2 by > 10 % (the mechanism
+    # starts at rest mid-backlash); after the 2 discarded revolutions the change is below
+    # 5 % (measured 0.15 % sound, ~2 % increased, whose impacts stay slightly aperiodic)
+    n = 1536
+    raw = run_bench("sound", n_revolutions=2, seed=0, settle_revolutions=0).true_case_acc
+    r = raw[:2 * n].reshape(2, n)
+    assert np.std(r[1] - r[0]) > 0.1 * np.std(r[0])
+    for cond in ("sound", "increased"):
+        a = run_bench(cond, n_revolutions=2, seed=0).true_case_acc[:2 * n].reshape(2, n)
+        assert np.std(a[1] - a[0]) < 0.05 * np.std(a[0])
+
+
+def test_recorded_member_acc_equals_truth_through_the_chain(sound3):
+    # Re-simulate the truth at the simulation rate over the whole run (settle revolutions
+    # included, as the bench's chain sees them) and filter it with the chain's realised
+    # filter cascade (scipy sosfilt, steady start, every D-th sample) -- the recorded
+    # channel minus this must be the chain's noise: RMS = sqrt(white^2 + 1/f^2 + LSB^2/12)
+    # = info.effective_noise_rms (0.057 m/s^2) within 10 % (4608 samples: the RMS of
+    # white noise scatters ~1 %, the 1/f part more), uncorrelated with the signal.
+    # And the chain's pass band |H| is flat to 0.5 dB over 20-4000 Hz (elliptic ripple
+    # 0.1 dB, 40 kHz sensor +0.09 dB at 4 kHz, AC coupling -0.01 dB at 20 Hz), so the
+    # recorded member acceleration equals the true one within noise + that filter error.
+    from scipy import signal as sps
+    p = load_bench_params()
+    fs_sim = p["fs_simulation"]
+    k0 = 2 * 1536
+    n = sound3.recording.n_samples
+    res = simulate(truth_model("sound", seed=3), ((k0 + n) * D + 2) / fs_sim,
+                   output_rate_hz=fs_sim)
+    xall = res.coordinate("member_tip", "acceleration")[:(k0 + n) * D]
+    np.testing.assert_array_equal(xall[k0 * D::D], sound3.true_member_acc)
+    chain = AcquisitionChain.from_params(p, "member_acc")
+    sos = chain.sos(fs_sim)
+    z, _ = sps.sosfilt(sos, xall, zi=sps.sosfilt_zi(sos) * xall[0])
+    expected = z[::D][k0:]
+    resid = sound3.recording["member_acc"] - expected
+    info = sound3.info["member_acquisition"]
+    assert np.std(resid) == pytest.approx(info.effective_noise_rms, rel=0.10)
+    assert abs(np.corrcoef(resid, expected)[0, 1]) < 0.05
+    # the check can fail: the truth one recording sample late is far outside
+    late = sound3.recording["member_acc"] - np.roll(expected, 1)
+    assert np.std(late) > 10 * info.effective_noise_rms
+    f = np.linspace(20.0, 4000.0, 400)
+    gain_db = 20 * np.log10(np.abs(chain.frequency_response(f, fs_sim)))
+    assert np.max(np.abs(gain_db)) < 0.5
+
+
+def test_case_level_calibrated_to_the_paper_sound_band_mean():
+    # one paper number fixes the absolute level: Fig. 3 sound band mean 130-220 Hz =
+    # 0.05 (m/s^2)^2/Hz (params/dalpiaz1992_bench.yaml case_level_calibration, fitted on
+    # the mean of seeds 0-3). Seed-to-seed spread measured 4 %: tolerance 15 %.
+    run = run_bench("sound", n_revolutions=20, seed=0)
+    psd = psd_welch(run.recording["case_acc"], FS_REC, n_averages=18)
+    assert band_mean_psd(psd.freqs_hz, psd.psd, 130.0, 220.0) == pytest.approx(0.05, rel=0.15)
+
+
+@pytest.mark.parametrize("kwargs, field", [
+    (dict(condition="worn"), "condition"),
+    (dict(condition="sound", speed_rpm=-5.0), "speed_rpm"),
+    (dict(condition="sound", n_revolutions=0), "n_revolutions"),
+    (dict(condition="sound", seed=1.5), "seed"),
+])
+def test_bad_input_raises(kwargs, field):
+    with pytest.raises(MachdynInputError) as exc:
+        run_bench(**kwargs)
+    assert exc.value.field == field
+    assert "Fix:" in str(exc.value)
