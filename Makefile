@@ -30,8 +30,9 @@ test: $(STAMP)
 	MPLBACKEND=Agg $(PY) -m pytest -q -n $(JOBS) --dist loadfile -m "not slow" tests
 	MPLBACKEND=Agg $(PY) -m pytest -q -n $(JOBS) --dist loadfile --nbval-lax -p no:cacheprovider notebooks
 
+# Slow validations (tests marked slow); exit code 5 (none selected) is not a failure.
 validate: $(STAMP)
-	MPLBACKEND=Agg $(PY) -m pytest -q -n $(JOBS) -m slow tests
+	MPLBACKEND=Agg $(PY) -m pytest -q -n $(JOBS) -m slow tests || test $$? -eq 5
 
 bench: $(STAMP)
 	$(PY) benchmarks/run_all.py
