@@ -41,10 +41,10 @@ values:
     symbol: "zeta_c1"
     source: "reconstructed - 2-4 % is typical of a bolted cast machine case; with mode 2 it gives the broad 130-220 Hz band of Fig. 3"
   case1_modal_mass:
-    value: 772
+    value: 257
     unit: kg
     symbol: "m_c1"
-    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 40 kg (accelerance peak 1/(2 zeta m) = 0.36 (m/s^2)/N, sized for ~13 N rms of lever-pin force in 130-220 Hz) multiplied by 1/0.0518 = 19.3 once the truth mechanism existed; a case mode of a subassembly bolted into the machine frame carries a large share of the frame mass"
+    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 40 kg (accelerance peak 1/(2 zeta m) = 0.36 (m/s^2)/N, sized for ~13 N rms of lever-pin force in 130-220 Hz) multiplied by 1/0.1555 = 6.43 (see case_level_calibration); a case mode of a subassembly bolted into the machine frame carries a large share of the frame mass"
   case1_force_lever_pin:
     value: 1.0
     unit: "1"
@@ -68,10 +68,10 @@ values:
     symbol: "zeta_c2"
     source: "reconstructed - typical 2-4 % of a bolted cast case"
   case2_modal_mass:
-    value: 1062
+    value: 354
     unit: kg
     symbol: "m_c2"
-    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 55 kg (a more global case mode than mode 1) x 19.3"
+    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 55 kg (a more global case mode than mode 1) x 6.43"
   case2_force_lever_pin:
     value: 0.6
     unit: "1"
@@ -95,10 +95,10 @@ values:
     symbol: "zeta_c3"
     source: "reconstructed - typical 2-4 %"
   case3_modal_mass:
-    value: 483
+    value: 161
     unit: kg
     symbol: "m_c3"
-    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 25 kg (a local panel mode, lighter than modes 1-2) x 19.3"
+    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 25 kg (a local panel mode, lighter than modes 1-2) x 6.43"
   case3_force_lever_pin:
     value: 0.5
     unit: "1"
@@ -122,10 +122,10 @@ values:
     symbol: "zeta_c4"
     source: "reconstructed - lightly damped local mode"
   case4_modal_mass:
-    value: 232
+    value: 77
     unit: kg
     symbol: "m_c4"
-    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 12 kg (local mode, the lightest) x 19.3"
+    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 12 kg (local mode, the lightest) x 6.43"
   case4_force_lever_pin:
     value: 0.4
     unit: "1"
@@ -140,9 +140,9 @@ values:
     source: "reconstructed - local mode shape at the accelerometer"
   # ------------------------------------------------------------------ level calibration
   case_level_calibration:
-    value: 0.0518
+    value: 0.1555
     unit: "1"
-    source: "reconstructed - ONE-TIME CALIBRATION of the absolute case level against ONE paper number: the amplitude factor by which every case{r}_modal_mass above was divided (masses x 19.3) so that the SOUND condition of the bench (truth mechanism, 500 rpm, 20 revolutions, 18 averages) gives the paper's Fig. 3 band mean 0.05 (m/s^2)^2/Hz over 130-220 Hz (Sect. 2.2). Measured before: 18.61 (m/s^2)^2/Hz (mean of seeds 0-3; 17.8-19.0), i.e. power factor 0.05/18.61 = 0.00269, amplitude factor 0.0518. Only the absolute level is fitted; the increased/sound ratio stays a prediction"
+    source: "reconstructed - ONE-TIME CALIBRATION of the absolute case level against ONE paper number: the amplitude factor by which every case{r}_modal_mass above was divided (first-guess masses x 6.43) so that the SOUND condition of the bench (truth mechanism, 500 rpm, 20 revolutions, 18 averages) gives the paper's Fig. 3 band mean 0.05 (m/s^2)^2/Hz over 130-220 Hz (Sect. 2.2). Measured before: 18.61 (m/s^2)^2/Hz (mean of seeds 0-3; 17.8-19.0), i.e. power factor 0.05/18.61 = 0.00269, amplitude factor 0.0518. Only the absolute level is fitted; the increased/sound ratio stays a prediction. RE-APPLIED (same procedure) after the truth mechanism changed (jerk-continuous 4-5-6-7 cam law, squeeze-film-locked rod bearings): sound band mean then 0.00555 (m/s^2)^2/Hz (seeds 0-3; 0.0052-0.0062) with the x 19.3 masses, amplitude factor sqrt(0.05/0.00555) = 3.00 more: 0.0518 x 3.00 = 0.1555"
     description: "informational: already applied to case1..case4 modal masses (machdyn.studies, lib/machdyn/studies/_dalpiaz1992_bench.py)"
   # ------------------------------------------------------------------ case accelerometer chain
   case_acc_sensor_resonance:

@@ -66,7 +66,7 @@ values:
     value: 0.08
     unit: m
     description: "stroke of x2 (and of the cam-imposed x0), arc of radius R2; z0 stroke = 94.1 mm on R1"
-    source: "reconstructed - chosen so the modified-sine rise/return over 40 ms gives about 280 m/s^2 at the output (Figs 5-6 reach -400 m/s^2)"
+    source: "reconstructed - first sized so a modified-sine rise/return over 40 ms gives about 280 m/s^2 at the output; kept with the jerk-continuous 4-5-6-7 law that replaced it (docs/reconstruction-dalpiaz1992.md section 4): 7.5132 x 0.08 / 0.04^2 = 376 m/s^2, +378/-379 m/s^2 at the output (Figs 5-6 reach -400 m/s^2)"
   overhang_bottom:
     value: 0.06
     unit: m

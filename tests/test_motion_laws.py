@@ -4,7 +4,9 @@ Reference values: textbook peak coefficients of the normalised laws (e.g. R. L. 
 Cam Design and Manufacturing Handbook, Table 3-2; H. A. Rothbart, Cam Design Handbook):
 cycloidal Cv = 2, Ca = 2 pi, Cj = 4 pi^2; modified trapezoid Cv = 2, Ca = 4.888,
 Cj = 61.43; modified sine Cv = 1.760, Ca = 5.528, Cj = 69.47; 3-4-5 polynomial
-Cv = 1.875, Ca = 10/sqrt(3) = 5.7735, Cj = 60. The piecewise laws compute their amplitude
+Cv = 1.875, Ca = 10/sqrt(3) = 5.7735, Cj = 60; 4-5-6-7 polynomial Cv = 35/16 = 2.1875,
+Ca = 7.5132, Cj = 52.5 (the jerk 840u - 5040u^2 + 8400u^3 - 4200u^4 peaks at u = 1/2,
+where it is -52.5; Cv at u = 1/2: 35/16). The piecewise laws compute their amplitude
 from s(1) = 1, so matching Ca to 4 digits is a real check of the segment integration.
 """
 import numpy as np
@@ -21,6 +23,7 @@ TEXTBOOK = {
     "modified_trapezoid": (2.0, 4.888, 61.43),
     "modified_sine": (1.760, 5.528, 69.47),
     "polynomial_345": (1.875, 10 / np.sqrt(3), 60.0),
+    "polynomial_4567": (2.1875, 7.5132, 52.5),
 }
 
 
@@ -219,8 +222,16 @@ def test_dalpiaz_cam_law_timing_matches_the_paper():
     reversal_ms = t[idx] * 1e3
     np.testing.assert_allclose(reversal_ms, [40.0, 90.0], atol=0.01)
     # output member accelerations of a few hundred m/s^2 (Figs 5-6 reach -400 m/s^2):
-    # modified sine, 80 mm over 120 deg at 500 rpm -> 5.528 x 0.08 / 0.04^2 = 276.4
-    assert np.max(np.abs(a)) == pytest.approx(276.4, rel=1e-3)
+    # 4-5-6-7 polynomial, 80 mm over 120 deg (40 ms) at 500 rpm ->
+    # Ca h / T^2 = 7.5132 x 0.08 / 0.04^2 = 375.66 m/s^2 (1 us grid: peak sampled to < 1e-6)
+    assert np.max(np.abs(a)) == pytest.approx(375.66, rel=1e-3)
+    # jerk-continuous: at the dwell ends (20, 60, 70, 110 ms) the acceleration leaves zero
+    # quadratically (s'' = 420 u^2 + O(u^3)); at 0.1 ms from a dwell end
+    # a ~ 420 h (t/T)^2 / T^2 = 420 x 0.08 x (0.1/40)^2 / 0.04^2 = 0.131 m/s^2 for
+    # 4-5-6-7 (a modified sine gives 0.08 x 5.528 sin(4 pi 0.0025) / 0.04^2 = 8.7 m/s^2: a jerk step)
+    for t_end_ms in (20.0, 60.0, 70.0, 110.0):
+        near = np.abs(t * 1e3 - t_end_ms) < 0.1
+        assert np.max(np.abs(a[near])) < 0.14
 
 
 def test_dalpiaz_cam_input_is_the_function_law_form_and_adds_deviation():
@@ -232,3 +243,31 @@ def test_dalpiaz_cam_input_is_the_function_law_form_and_adds_deviation():
     # a 1 um RMS deviation on the cam surface is 0.85 um RMS on x0 (x0 = z0 i, Eq. (2));
     # sampled on 12001 points of one revolution the RMS matches to ~1 %
     assert np.sqrt(np.mean((xd - x) ** 2)) == pytest.approx(0.85e-6, rel=0.02)
+
+
+def test_jerk_continuous_law_has_zero_jerk_at_the_dwells():
+    # jerk of the 4-5-6-7 polynomial: s' = 140 u^3 (1 - u)^3 has triple roots at u = 0, 1, so
+    # its second derivative (the jerk) is zero there (analytic),
+    # while the modified sine starts with jerk 4 pi Ca = 69.47 (its Cj): the jerk step that
+    # rings a follower mode at every dwell end (docs/reconstruction-dalpiaz1992.md)
+    _, _, _, j = motion_law("polynomial_4567").evaluate(np.array([0.0, 1.0]))
+    np.testing.assert_allclose(j, [0.0, 0.0], atol=1e-9)
+    _, _, _, jm = motion_law("modified_sine").evaluate(np.array([0.0]))
+    assert jm[0] == pytest.approx(69.47, rel=5e-4)
+
+
+def test_fast_cam_input_equals_direct_harmonic_sum():
+    # dalpiaz1992_cam_input tabulates the profile deviation on 2^18 points/rev and
+    # interpolates linearly; reference: the direct sum over harmonics 60-1200 of
+    # dalpiaz1992_cam_law(...).sample at 1500 random (off-grid) times over 3 revolutions at
+    # 437 rpm. Relative interpolation error at the top harmonic <= (pi/218)^2/8 = 2.6e-5 of
+    # its amplitude; tolerance 1e-4 of the deviation's max.
+    t = np.sort(np.random.default_rng(5).uniform(0.0, 3 * 60 / 437, 1500))
+    args = dict(speed_rpm=437.0, correlation_deg=0.25, seed=11)
+    fast = dalpiaz1992_cam_input(t, deviation_rms_um=1.7, **args)
+    direct = dalpiaz1992_cam_law(deviation_rms_m=1.7e-6, **args).sample(t)
+    nominal = dalpiaz1992_cam_law(speed_rpm=437.0).sample(t)
+    for f, d, n in zip(fast, direct, nominal):
+        dev = d - n
+        assert np.max(np.abs(dev)) > 0                       # the deviation is really there
+        assert np.max(np.abs(f - d)) <= 1e-4 * np.max(np.abs(dev))

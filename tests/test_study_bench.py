@@ -1,8 +1,7 @@
 """Virtual bench of Dalpiaz & Maggiore (1992): paper model, truth model, bench runs (SYNTHETIC).
 
 Reference values: Table 1 / Sect. 3.2 of the paper (natural-frequency ranges, the measured
-275-290 Hz resonance), an independent evaluation of the cam-profile deviation (the
-kinematics module's direct harmonic sum), the acquisition chain's own realised frequency
+275-290 Hz resonance), the acquisition chain's own realised frequency
 response and noise specification, and the true cam angle (tach).
 """
 import math
@@ -13,10 +12,9 @@ import pytest
 from machdyn.bench import AcquisitionChain, load_bench_params
 from machdyn.errors import MachdynInputError
 from machdyn.io import load_recording
-from machdyn.kinematics import dalpiaz1992_cam_input
 from machdyn.models import natural_frequencies_over_stroke, simulate
 from machdyn.signal import band_mean_psd, psd_welch, tach_edge_times
-from machdyn.studies import bench_cam_input, paper_model, run_bench, truth_model
+from machdyn.studies import paper_model, run_bench, truth_model
 
 FS_REC = 12800.0
 D = 8          # 102.4 kHz simulation / 12.8 kHz recording
@@ -30,22 +28,6 @@ def sound3():
 @pytest.fixture(scope="module")
 def increased3():
     return run_bench("increased", n_revolutions=3, seed=3)
-
-
-def test_fast_cam_input_equals_direct_harmonic_sum():
-    # the bench's grid evaluation of the profile deviation vs the kinematics module's
-    # direct sum over harmonics 60-1200 at 1500 random (off-grid) times over 3 revolutions
-    # at 437 rpm. Linear interpolation on 2^18 points/rev: relative error at the top
-    # harmonic <= (pi/218)^2/8 = 2.6e-5 of its amplitude; tolerance 1e-4 of the max.
-    t = np.sort(np.random.default_rng(5).uniform(0.0, 3 * 60 / 437, 1500))
-    args = dict(speed_rpm=437.0, deviation_rms_um=1.7, correlation_deg=0.25, seed=11)
-    fast = bench_cam_input(t, **args)
-    direct = dalpiaz1992_cam_input(t, **args)
-    nominal = bench_cam_input(t, speed_rpm=437.0)
-    for f, d, n in zip(fast, direct, nominal):
-        dev = d - n
-        assert np.max(np.abs(dev)) > 0                       # the deviation is really there
-        assert np.max(np.abs(f - d)) <= 1e-4 * np.max(np.abs(dev))
 
 
 def test_truth_has_the_measured_second_resonance_and_keeps_fn1():
@@ -148,7 +130,7 @@ def test_recorded_member_acc_equals_truth_through_the_chain(sound3):
     # filter cascade (scipy sosfilt, steady start, every D-th sample) -- the recorded
     # channel minus this must be the chain's noise: RMS = sqrt(white^2 + 1/f^2 + LSB^2/12)
     # = info.effective_noise_rms (0.057 m/s^2) within 10 % (4608 samples: the RMS of
-    # white noise scatters ~1 %, the 1/f part more), uncorrelated with the signal.
+    # white noise scatters ~1 %, the 1/f part more), with no part proportional to the signal.
     # And the chain's pass band |H| is flat to 0.5 dB over 20-4000 Hz (elliptic ripple
     # 0.1 dB, 40 kHz sensor +0.09 dB at 4 kHz, AC coupling -0.01 dB at 20 Hz), so the
     # recorded member acceleration equals the true one within noise + that filter error.
@@ -168,7 +150,15 @@ def test_recorded_member_acc_equals_truth_through_the_chain(sound3):
     resid = sound3.recording["member_acc"] - expected
     info = sound3.info["member_acquisition"]
     assert np.std(resid) == pytest.approx(info.effective_noise_rms, rel=0.10)
-    assert abs(np.corrcoef(resid, expected)[0, 1]) < 0.05
+    # no signal leaks into the residual: its regression coefficient on the expected signal
+    # (a chain gain error) is < 1e-4. Noise alone gives ~1e-5 (0.056 m/s^2 of noise, whose
+    # 1/f part correlates by chance with the few low cam harmonics of a ~214 m/s^2 rms
+    # signal: measured 2e-6 ... 1.3e-5 over seeds 3, 4 and both conditions); a pass-band
+    # error of 0.01 dB would already give 1.2e-3. (A correlation bound is the wrong
+    # statistic here: the chance correlation of 1/f noise with a signal of ~10 dominant
+    # harmonics scatters by ~0.03, not 1/sqrt(4608).)
+    e0 = expected - expected.mean()
+    assert abs(np.dot(resid - resid.mean(), e0) / np.dot(e0, e0)) < 1e-4
     # the check can fail: the truth one recording sample late is far outside
     late = sound3.recording["member_acc"] - np.roll(expected, 1)
     assert np.std(late) > 10 * info.effective_noise_rms
@@ -197,3 +187,43 @@ def test_bad_input_raises(kwargs, field):
         run_bench(**kwargs)
     assert exc.value.field == field
     assert "Fix:" in str(exc.value)
+
+
+def test_truth_rod_bearings_are_locked_paper_model_keeps_table1_g2():
+    # params/models/dalpiaz1992_truth.yaml rod_clearance_effective: 2 x the 1 um film floor;
+    # the paper model keeps Table 1's g2 = 60 um (total backlash of the two rod bearings)
+    assert truth_model("sound").element("rod").params["clearance_total"] == pytest.approx(2e-6, rel=1e-12)
+    assert paper_model("sound").element("rod").params["clearance_total"] == pytest.approx(60e-6, rel=1e-12)
+
+
+def _fn1_ring_rms(model, n_rev=3):
+    # y3'' band-passed 100-200 Hz (4th-order Butterworth, zero phase) over the last revolution
+    # after n_rev - 1 settling ones [m/s^2]
+    from scipy import signal as sps
+    fs = 12800.0
+    res = simulate(model, n_rev * 0.12, output_rate_hz=fs)
+    a = np.asarray(res.coordinate("y3", "acceleration"))[-int(0.12 * fs):]
+    b, c = sps.butter(4, [100.0 / (fs / 2), 200.0 / (fs / 2)], "band")
+    return float(np.std(sps.filtfilt(b, c, a)))
+
+
+@pytest.mark.slow
+def test_resolved_rod_squeeze_film_cushions_like_the_locked_joint():
+    # Independent check of the truth's locked rod joint (~16 s): the paper model in the sound
+    # condition with the rod's oil film resolved by Eq. (1) (squeeze_film of gap_contact) for
+    # the conformal pin-in-bushing geometry -- equivalent-cylinder diameter 2 R^2 / C with
+    # R = 10 mm, C = 15 um (g2/4), b = 20 mm, eta' = 30 mPa s; two bearings in series: each has
+    # half the gap (film_scale 2) and the series damping is halved (damping_scale 0.5); film
+    # floor 5 um (1 um would need dt ~ 2e-9 s). Measured over 4 revolutions (seed 1): g2 =
+    # 60 um without film 43.5 m/s^2, resolved film 11.3, locked joint 2 um 17.6. Bounds: the
+    # film removes more than half the rod-rattle ringing, and the locked joint is within a
+    # factor 2 of the resolved film (the surrogate neither invents nor hides the effect).
+    R, C = 10e-3, 15e-6
+    film = {"viscosity": 0.030, "length": 20e-3, "diameter": 2 * R * R / C,
+            "min_film_thickness": 5e-6, "film_scale": 2.0, "damping_scale": 0.5}
+    base = paper_model("sound", seed=1)
+    open_rms = _fn1_ring_rms(base)
+    film_rms = _fn1_ring_rms(base.with_params("rod", squeeze_film=film))
+    locked_rms = _fn1_ring_rms(base.with_params("rod", clearance_total=2e-6))
+    assert film_rms < 0.5 * open_rms and locked_rms < 0.5 * open_rms
+    assert 0.5 < film_rms / locked_rms < 2.0

@@ -182,7 +182,7 @@ def test_theoretical_pattern_equals_finite_differences_of_the_rigid_kinematics()
     # independent route: y3 = Y(x0(t)) with Y the integral of the tabulated T, differentiated
     # twice numerically. Central differences at 12.5 kHz are exact to ~h^2 y''''/12 << 0.05
     # m/s^2 except where a step straddles a node of the piecewise-linear T (dT/dx2 jumps
-    # there, so T' x0'^2 jumps by up to ~1 m/s^2): median < 0.05, max < 2 m/s^2 of 280
+    # there, so T' x0'^2 jumps by up to ~1 m/s^2): median < 0.05, max < 2 m/s^2 of 378
     from machdyn.kinematics import dalpiaz1992_cam_input
     from machdyn.models import load_model
     from machdyn.paths import resolve
@@ -198,7 +198,11 @@ def test_theoretical_pattern_equals_finite_differences_of_the_rigid_kinematics()
     fd = (y[0] - 2 * y[1] + y[2]) / h ** 2
     err = np.abs(th.acceleration_m_s2 - fd)
     assert np.median(err) < 0.05 and err.max() < 2.0
-    assert np.max(th.acceleration_m_s2) == pytest.approx(280.2, abs=1.0)   # docs: +280 m/s^2
+    # peak: 4-5-6-7 cam law x0'' = Ca h (om/beta)^2 = 7.5132 x 0.08 / 0.04^2 = 375.7 m/s^2,
+    # times T (1.00-1.016) plus T' x0'^2 -> +378.4 / -378.8 m/s^2 (docs); 1 m/s^2: the
+    # 12.5 kHz grid samples the flat peak to << 0.1 m/s^2
+    assert np.max(th.acceleration_m_s2) == pytest.approx(378.4, abs=1.0)
+    assert np.min(th.acceleration_m_s2) == pytest.approx(-378.8, abs=1.0)
     assert isinstance(th, MemberCycle) and th.fs_hz == pytest.approx(1500 * 500 / 60)
 
 

@@ -22,7 +22,11 @@ notes: >-
   spreading over 1-4 kHz (Sect. 3.2). (3) a stiff local mode of the member tip (new dof
   'member_tip', element 'tip_mount') inside 1-4 kHz, where the output-member
   accelerometer sits, so the measured member acceleration has 1-4 kHz content of its
-  own, as in the measured spectra. Modal check: tests/test_study_bench.py.
+  own, as in the measured spectra. (4) the two lubricated connecting-rod journal bearings
+  do not rattle across their clearance g2 (60 um in the paper's model, Table 1, kept
+  there): the oil squeeze film of a conformal pin-in-bushing joint locks them on the
+  time scale of the 140 Hz mode, so the truth's rod element keeps only the play of the
+  film floor (rod_clearance_effective). Modal check: tests/test_study_bench.py.
 values:
   tool_mass:
     value: 0.30
@@ -91,3 +95,26 @@ values:
     source: >-
       reconstructed - same correlation length as the model's deviation (harmonics 60-1200
       kept, most power at 1-4 kHz at 500 rpm)
+  rod_clearance_effective:
+    value: 2.0
+    unit: um
+    symbol: "g2_eff"
+    source: >-
+      reconstructed - total free play of the two lubricated connecting-rod bearings of the
+      real machine: 2 x the squeeze-film floor h_min' = 1 um per bearing (the model core's
+      film floor of the cam-roller contact). Why not g2 = 60 um: a pin of radius R = 10 mm
+      in a bushing with radial clearance C = 15 um (g2/4, two bearings) is a conformal
+      contact; Eq. (1) (Dalpiaz & Maggiore 1992) with the equivalent-cylinder diameter
+      d_eq = 2 R^2 / C = 13.3 m (same parabolic gap h + x^2/(2 R_eff), valid for h << C),
+      b = 20 mm, eta' = 30 mPa s gives c = 3.8e5 N s/m at mid-clearance and ~1e7 N s/m
+      near contact (short-bearing theory, pi eta R L^3 / (2 C^3) = 1.1e6 N s/m, agrees):
+      even under the peak inertia force (~800 N = m3 x 376 m/s^2) the pin needs
+      60 um / (800 N / 3.8e5 N s/m) ~ 30 ms to cross, a large part of the time between the
+      reversals, and the film force rises as h^-1.5 on approach: no free flight, no impact. Resolving that film
+      explicitly needs dt ~ 2e-8 s (machdyn.models.stable_time_step, h_min' = 5 um),
+      1000x the bench cost, so the truth keeps the locked joint instead. Check (paper
+      model, seed 1, y3'' band-passed 100-200 Hz, 4 settled revolutions, RMS sound /
+      increased): resolved film (d_eq, h_min' = 5 um) 11.3 / 26.4 m/s^2; this locked
+      joint (2 um) 17.6 / 37.5 m/s^2; g2 = 60 um 43.5 / 45.0 m/s^2. The paper's own
+      Eq. (1) with the pin's real diameter d = 20 mm (the non-conformal reading) gives
+      c ~ 20-1300 N s/m and changes nothing (44.1 / 45.0): it is not the pin's film

@@ -3,7 +3,8 @@
 Public API:
 
 - :func:`motion_law` / :class:`MotionLaw` -- normalised rise laws s(u), u in [0, 1]
-  (``cycloidal``, ``modified_sine``, ``modified_trapezoid``, ``polynomial_345``) with their
+  (``cycloidal``, ``modified_sine``, ``modified_trapezoid``, ``polynomial_345``,
+  ``polynomial_4567``) with their
   first three derivatives;
 - :class:`CamLaw` -- dwell-rise-dwell-return assembly on one follower coordinate at
   constant cam speed, ``CamLaw.sample(t) -> (x, v, a)``; :class:`ProfileDeviation` --

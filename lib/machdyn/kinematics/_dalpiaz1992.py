@@ -4,10 +4,13 @@ The paper publishes neither the cam law nor the linkage geometry; these are the
 reconstructions argued in docs/reconstruction-dalpiaz1992.md:
 
 * cam law on x0 (cam-imposed displacement reduced to the upper lever arc, x0 = z0 i):
-  dwell at the bottom from 330 to 60 deg, modified-sine rise 60-180 deg (centred on
-  120 deg = 40 ms at 500 rpm), short top dwell 180-210 deg, modified-sine return
-  210-330 deg (centred on 270 deg = 90 ms), x0 stroke 80 mm -> peak output acceleration
-  about 280 m/s^2;
+  dwell at the bottom from 330 to 60 deg, 4-5-6-7 polynomial rise 60-180 deg (centred on
+  120 deg = 40 ms at 500 rpm), short top dwell 180-210 deg, 4-5-6-7 polynomial return
+  210-330 deg (centred on 270 deg = 90 ms), x0 stroke 80 mm -> peak x0 acceleration
+  7.5132 x 0.08 / 0.04^2 = 376 m/s^2; the law is jerk-continuous (zero jerk at the
+  dwells), as cam laws of high-speed automatic machines are designed to limit residual
+  vibration (source: reconstructed -- a jerk step rings the 140 Hz mode by itself and
+  would mask the backlash effect the paper measures, Sect. 3.2);
 * lever-rod-slider laid out so that T = dy2/dx2 goes from T_max at the bottom of the
   stroke to 1.00 at the top (R2 = 0.20 m, rod 0.12 m);
 * k3 from 11.1 MN/m at the bottom (short overhang) to 6.5 MN/m at the top.
@@ -15,6 +18,9 @@ reconstructions argued in docs/reconstruction-dalpiaz1992.md:
 from __future__ import annotations
 
 import functools
+import math
+
+import numpy as np
 
 from machdyn.kinematics._cam_profile import CamLaw, ProfileDeviation
 from machdyn.kinematics._linkage import LeverRodSlider, OverhangStiffness, tabulate_linkage
@@ -29,8 +35,8 @@ DALPIAZ1992_CAM_SPEC = {
     "start_angle_deg": 0.0,
     "base_m": 0.0,
     "segments": [
-        {"start_deg": 60.0, "end_deg": 180.0, "law": "modified_sine", "stroke_m": 0.080},
-        {"start_deg": 210.0, "end_deg": 330.0, "law": "modified_sine", "stroke_m": -0.080},
+        {"start_deg": 60.0, "end_deg": 180.0, "law": "polynomial_4567", "stroke_m": 0.080},
+        {"start_deg": 210.0, "end_deg": 330.0, "law": "polynomial_4567", "stroke_m": -0.080},
     ],
 }
 
@@ -78,15 +84,6 @@ def dalpiaz1992_cam_law(*, speed_rpm: float = 500.0, deviation_rms_m: float = 0.
     return CamLaw.from_spec(spec, deviation=dev)
 
 
-@functools.lru_cache(maxsize=16)
-def _cached_cam_law(speed_rpm, deviation_rms_m, correlation_deg, seed, lever_ratio,
-                    min_harmonic, max_harmonic):
-    return dalpiaz1992_cam_law(speed_rpm=speed_rpm, deviation_rms_m=deviation_rms_m,
-                               correlation_deg=correlation_deg, seed=seed,
-                               lever_ratio=lever_ratio, min_harmonic=min_harmonic,
-                               max_harmonic=max_harmonic)
-
-
 def dalpiaz1992_cam_input(t_s, speed_rpm: float = 500.0, deviation_rms_um: float = 0.0,
                           correlation_deg: float = 0.25, seed: int = 0,
                           lever_ratio: float = 0.85, min_harmonic: int = 60,
@@ -96,6 +93,13 @@ def dalpiaz1992_cam_input(t_s, speed_rpm: float = 500.0, deviation_rms_um: float
     Call signature of :class:`machdyn.models.laws.FunctionLaw`:
     ``function: machdyn.kinematics:dalpiaz1992_cam_input`` with ``args`` among the
     keywords below.
+
+    Same law as ``dalpiaz1992_cam_law(...).sample(t_s)`` (the nominal cam law plus the
+    seeded :class:`ProfileDeviation` applied to x0 = z0 i, Eq. (2), Dalpiaz & Maggiore
+    1992), but fast: the deviation is tabulated once per revolution on a 2^18-point grid
+    (exact Fourier coefficients, exact derivatives) and linearly interpolated. Relative
+    error at the highest harmonic 1200: (pi/218)^2/8 = 2.6e-5 of its amplitude; some 100x
+    faster for a bench run than the direct harmonic sum.
 
     Parameters
     ----------
@@ -114,10 +118,54 @@ def dalpiaz1992_cam_input(t_s, speed_rpm: float = 500.0, deviation_rms_um: float
     (x0, v0, a0) : tuple of numpy.ndarray
         [m], [m/s], [m/s^2].
     """
-    law = _cached_cam_law(float(speed_rpm), float(deviation_rms_um) * 1e-6,
-                          float(correlation_deg), int(seed), float(lever_ratio),
-                          int(min_harmonic), int(max_harmonic))
-    return law.sample(t_s)
+    t = np.asarray(t_s, float)
+    law = _nominal_cam_law(float(speed_rpm))
+    x, v, a = (np.asarray(q, float) for q in law.sample(t, nominal=True))
+    if deviation_rms_um > 0:
+        grids = _deviation_grid(float(deviation_rms_um) * 1e-6 * float(lever_ratio),
+                                float(correlation_deg), int(seed), int(min_harmonic),
+                                int(max_harmonic))
+        om = law.omega_rad_s
+        theta = math.radians(law.start_angle_deg) + om * t
+        pos = np.mod(theta / (2 * np.pi), 1.0) * _GRID
+        k = np.minimum(pos.astype(np.int64), _GRID - 1)
+        w = pos - k
+        d = [g[k] * (1 - w) + g[k + 1] * w for g in grids]
+        x, v, a = x + d[0], v + d[1] * om, a + d[2] * om * om
+    return x, v, a
+
+
+#: points per revolution of the grid on which the profile deviation is tabulated
+_GRID = 2 ** 18
+
+
+@functools.lru_cache(maxsize=8)
+def _nominal_cam_law(speed_rpm):
+    return dalpiaz1992_cam_law(speed_rpm=speed_rpm)
+
+
+@functools.lru_cache(maxsize=16)
+def _deviation_grid(rms_m, correlation_deg, seed, min_harmonic, max_harmonic):
+    """(d, dd/dtheta, d2d/dtheta2) of a ProfileDeviation on a closed uniform grid of one rev.
+
+    The deviation is a trigonometric polynomial of the cam angle with harmonics below
+    ``max_harmonic``: sampled on n0 > 2 max_harmonic points its FFT gives the exact
+    coefficients, from which the value and the exact derivatives are synthesised on
+    ``_GRID`` points (zero padding).
+    """
+    dev = ProfileDeviation(rms_m, correlation_deg, seed, min_harmonic=min_harmonic,
+                           max_harmonic=max_harmonic)
+    n0 = 2 * (2 ** int(math.ceil(math.log2(max_harmonic + 1))))       # > 2 max_harmonic
+    d0 = dev.evaluate(2 * np.pi * np.arange(n0) / n0)[0]
+    c = np.fft.rfft(d0)                   # exact: the deviation is band-limited below n0/2
+    n = np.arange(c.size)
+    out = []
+    for factor in (1.0, 1j * n, -(n * n).astype(float)):
+        spec = np.zeros(_GRID // 2 + 1, complex)
+        spec[:c.size] = c * factor
+        g = np.fft.irfft(spec, _GRID) * (_GRID / n0)
+        out.append(np.append(g, g[0]))    # closed grid for interpolation
+    return tuple(out)
 
 
 def dalpiaz1992_linkage(T_max: float | None = None) -> LeverRodSlider:

@@ -132,7 +132,8 @@ class MotionLaw:
 
         ``max|s'|``, ``max|s''|``, ``max|s'''|`` over [0, 1] on a grid of ``n`` points
         (textbook values: cycloidal Cv = 2, Ca = 2 pi; modified sine Ca = 5.528; modified
-        trapezoid Ca = 4.888; 3-4-5 polynomial Ca = 5.7735).
+        trapezoid Ca = 4.888; 3-4-5 polynomial Ca = 5.7735; 4-5-6-7 polynomial Cv = 2.1875,
+        Ca = 7.5132, Cj = 52.5).
         """
         u = np.linspace(0.0, 1.0, n)
         _, s1, s2, s3 = self.evaluate(u)
@@ -165,6 +166,11 @@ _LAWS = {
     "modified_trapezoid": _modified_trapezoid,
     "polynomial_345": lambda: MotionLaw("polynomial_345",
                                         polynomial=[0, 0, 0, 10.0, -15.0, 6.0]),
+    # 4-5-6-7 polynomial s = 35u^4 - 84u^5 + 70u^6 - 20u^7: s', s'', s''' all vanish at
+    # both ends, so a dwell-rise-dwell built from it has a continuous jerk (no jerk step
+    # to ring the follower's modes)
+    "polynomial_4567": lambda: MotionLaw("polynomial_4567",
+                                         polynomial=[0, 0, 0, 0, 35.0, -84.0, 70.0, -20.0]),
 }
 #: Names accepted by :func:`motion_law` (and in a :class:`CamLaw` segment's ``law``).
 MOTION_LAW_NAMES = tuple(_LAWS)
@@ -177,7 +183,8 @@ def motion_law(name: str) -> MotionLaw:
     Parameters
     ----------
     name : str
-        One of ``cycloidal``, ``modified_sine``, ``modified_trapezoid``, ``polynomial_345``.
+        One of ``cycloidal``, ``modified_sine``, ``modified_trapezoid``, ``polynomial_345``,
+        ``polynomial_4567`` (the only one with zero jerk at both ends).
 
     Returns
     -------

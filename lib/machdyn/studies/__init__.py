@@ -4,7 +4,7 @@ Each study module is private (``_<paper>_<topic>.py``) and re-exports its public
 here. Dalpiaz & Maggiore (1992):
 
 - virtual bench (SYNTHETIC data): :func:`paper_model`, :func:`truth_model`,
-  :func:`run_bench` -> :class:`BenchRun`, :func:`bench_cam_input`,
+  :func:`run_bench` -> :class:`BenchRun`,
   :func:`bench_case_structure`, :func:`bearing_forces`;
 - case monitoring (Sect. 2.2, Fig. 3, speed waterfall): :func:`fig3_comparison`,
   :func:`indicator_separation`, :func:`speed_waterfall`, :func:`case_psd`,

@@ -35,14 +35,13 @@ from machdyn.bench import (BENCH_PARAMS_FILE, BENCH_SOURCE, AcquisitionChain, Ca
                            tach_times_from_angle, write_bench_recording)
 from machdyn.errors import MachdynInputError
 from machdyn.io import Recording
-from machdyn.kinematics import ProfileDeviation, dalpiaz1992_cam_law
 from machdyn.models import Dof, Element, Input, Model, load_model, simulate
 from machdyn.models.laws import FunctionLaw
 from machdyn.models.reduction import reduce_lower_coordinate
 from machdyn.params import load_table
 from machdyn.paths import resolve
 
-__all__ = ["BenchRun", "paper_model", "truth_model", "run_bench", "bench_cam_input",
+__all__ = ["BenchRun", "paper_model", "truth_model", "run_bench",
            "bench_case_structure", "bearing_forces", "CONDITIONS", "MODEL_FILE",
            "TRUTH_FILE", "TABLE1_FILE", "ADJUSTMENTS_FILE", "SETTLE_REVOLUTIONS"]
 
@@ -58,8 +57,7 @@ CONDITIONS = {"sound": "g1p_normal", "increased": "g1p_increased"}
 SETTLE_REVOLUTIONS = 2
 
 _STREAMS = {"model_profile": 0, "truth_profile": 1, "case_noise": 2, "member_noise": 3}
-_CAM_INPUT = "machdyn.studies._dalpiaz1992_bench:bench_cam_input"
-_GRID = 2 ** 18            # fine angle grid of the profile deviation (points/revolution)
+_CAM_INPUT = "machdyn.kinematics:dalpiaz1992_cam_input"
 
 
 def _stream_seed(seed: int, stream: str) -> int:
@@ -87,77 +85,6 @@ def _check_speed(speed_rpm):
         raise MachdynInputError(f"cam speed must be finite and > 0 rpm, got {speed_rpm!r}",
                                 field="speed_rpm", fix="e.g. 500 (paper: 260-500 rpm)")
     return rpm
-
-
-# ---------------------------------------------------------------------- cam input
-@functools.lru_cache(maxsize=8)
-def _nominal_cam_law(speed_rpm):
-    return dalpiaz1992_cam_law(speed_rpm=speed_rpm)
-
-
-@functools.lru_cache(maxsize=16)
-def _deviation_grid(rms_m, correlation_deg, seed, min_harmonic, max_harmonic):
-    """(d, dd/dtheta, d2d/dtheta2) of a ProfileDeviation on a uniform grid of one rev."""
-    dev = ProfileDeviation(rms_m, correlation_deg, seed, min_harmonic=min_harmonic,
-                           max_harmonic=max_harmonic)
-    n0 = 2 * (2 ** int(math.ceil(math.log2(max_harmonic + 1))))       # > 2 max_harmonic
-    d0 = dev.evaluate(2 * np.pi * np.arange(n0) / n0)[0]
-    c = np.fft.rfft(d0)                   # exact: the deviation is band-limited below n0/2
-    n = np.arange(c.size)
-    out = []
-    for factor in (1.0, 1j * n, -(n * n).astype(float)):
-        spec = np.zeros(_GRID // 2 + 1, complex)
-        spec[:c.size] = c * factor
-        g = np.fft.irfft(spec, _GRID) * (_GRID / n0)
-        out.append(np.append(g, g[0]))    # closed grid for interpolation
-    return tuple(out)
-
-
-def bench_cam_input(t_s, speed_rpm: float = 500.0, deviation_rms_um: float = 0.0,
-                    correlation_deg: float = 0.25, seed: int = 0, lever_ratio: float = 0.85,
-                    min_harmonic: int = 60, max_harmonic: int = 1200):
-    """Cam-imposed x0(t) with profile deviations, fast (a model-file ``law: function``).
-
-    Same law as :func:`machdyn.kinematics.dalpiaz1992_cam_input` (the reconstructed
-    modified-sine cam law plus a seeded :class:`machdyn.kinematics.ProfileDeviation`
-    applied to x0 = z0 i, Eq. (2), Dalpiaz & Maggiore 1992), but the deviation (a
-    trigonometric polynomial in the cam angle) is evaluated once per revolution on a
-    2^18-point grid (exact Fourier coefficients, then exact derivatives) and linearly
-    interpolated: relative error below (pi/218)^2/8 = 2.6e-5 at the highest harmonic 1200,
-    some 100x faster for a bench run than the direct sum.
-
-    Parameters
-    ----------
-    t_s : array_like
-        Times [s] (t = 0: cam angle 0, in the bottom dwell).
-    speed_rpm : float
-        Cam speed [rev/min].
-    deviation_rms_um : float
-        RMS of the deviation on the cam surface (coordinate z0) [um]; 0 = nominal profile.
-    correlation_deg, seed, min_harmonic, max_harmonic
-        See :class:`machdyn.kinematics.ProfileDeviation`.
-    lever_ratio : float
-        i = R2/R1 (Table 1: 0.85); the deviation on x0 is i times that on z0.
-
-    Returns
-    -------
-    (x0, v0, a0) : tuple of numpy.ndarray
-        [m], [m/s], [m/s^2].
-    """
-    t = np.asarray(t_s, float)
-    law = _nominal_cam_law(float(speed_rpm))
-    x, v, a = (np.asarray(q, float) for q in law.sample(t, nominal=True))
-    if deviation_rms_um > 0:
-        grids = _deviation_grid(float(deviation_rms_um) * 1e-6 * float(lever_ratio),
-                                float(correlation_deg), int(seed), int(min_harmonic),
-                                int(max_harmonic))
-        om = law.omega_rad_s
-        pos = np.mod(om * t / (2 * np.pi), 1.0) * _GRID
-        k = np.minimum(pos.astype(np.int64), _GRID - 1)
-        w = pos - k
-        d = [g[k] * (1 - w) + g[k + 1] * w for g in grids]
-        x, v, a = x + d[0], v + d[1] * om, a + d[2] * om * om
-    return x, v, a
 
 
 # ---------------------------------------------------------------------- models
@@ -230,8 +157,10 @@ def truth_model(condition: str = "sound", *, speed_rpm: float = 500.0, seed: int
     to :func:`paper_model`: the tool taken out of m3 and flexibly mounted on y3 (dof
     ``tool``, element ``tool_mount``: the measured 275-290 Hz resonance, Sect. 3.2), the
     member-tip mode (dof ``member_tip``, element ``tip_mount``, 1-4 kHz) carrying the
-    output-member accelerometer, and the truth cam-profile deviations (larger RMS, the
-    "truth_profile" seed stream).
+    output-member accelerometer, the truth cam-profile deviations (larger RMS, the
+    "truth_profile" seed stream), and connecting-rod bearings locked by their oil squeeze
+    film (clearance ``rod_clearance_effective`` = 2 um instead of Table 1's g2 = 60 um,
+    which the paper model keeps; reasoning in the params file).
 
     Parameters
     ----------
@@ -251,6 +180,9 @@ def truth_model(condition: str = "sound", *, speed_rpm: float = 500.0, seed: int
     m = _with_cam(m, speed_rpm=float(speed_rpm), deviation_rms_m=tr["deviation_rms"],
                   correlation_rad=tr["deviation_correlation"],
                   seed=_stream_seed(int(seed), "truth_profile"))
+    # lubricated rod journals: the squeeze film locks them, only the film-floor play is
+    # left (rod_clearance_effective; the paper model keeps Table 1's g2 = 60 um)
+    m = m.with_params("rod", clearance_total=tr["rod_clearance_effective"])
     m3 = m.dof("y3").mass
     m_rigid = m3 - tr["tool_mass"] - tr["tip_mass"]
     m = m.with_params("y3", mass=m_rigid)
