@@ -15,13 +15,14 @@ def _run(*args):
 def test_help_lists_commands():
     out = _run("--help")
     assert out.returncode == 0
-    for cmd in ("reproduce", "report", "check"):
+    for cmd in ("reproduce", "report", "check", "diagnose"):
         assert cmd in out.stdout
 
 
 @pytest.mark.parametrize("cmd,words", [("reproduce", ["--only", "--fast", "--jobs", "GLOB"]),
                                        ("report", ["--validate-only"]),
-                                       ("check", ["recording"])])
+                                       ("check", ["recording"]),
+                                       ("diagnose", ["--model", "--recording", "--channel", "--effects", "--jobs", "--out"])])
 def test_subcommand_help(cmd, words):
     out = _run(cmd, "--help")
     assert out.returncode == 0

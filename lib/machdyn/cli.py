@@ -5,6 +5,7 @@ Commands
 reproduce   run the notebooks (papermill) and rebuild figures/report.json + REPORT.md
 report      validate figures/report.json against its schema and re-render REPORT.md
 check       validate a params table, model file, run file or recording, and say what it holds
+diagnose    locate where a model and a recording differ, name the missing physics, refit
 """
 from __future__ import annotations
 
@@ -97,6 +98,9 @@ def build_parser() -> argparse.ArgumentParser:
         epilog="Start with `make reproduce` (all figures + report) or `make test`.")
     p.add_argument("--version", action="version", version=_version())
     sub = p.add_subparsers(dest="command", metavar="<command>")
+    from .diagnose._cli import add_diagnose_parser
+
+    add_diagnose_parser(sub)
 
     r = sub.add_parser(
         "reproduce", help="run notebooks and rebuild figures/report.json + REPORT.md",

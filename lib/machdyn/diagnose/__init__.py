@@ -20,7 +20,8 @@ from ._locate import *  # noqa: F401,F403
 from ._calibration import *  # noqa: F401,F403
 from ._report import *  # noqa: F401,F403
 from ._synthetic import *  # noqa: F401,F403
-from ._fit import CandidateFit, CyclePredictor, FitData, fit_candidate, prepare_fit_data, resolve_target  # noqa: F401,E501
+from ._fit import (CandidateFit, CyclePredictor, FitData, fit_candidate, prepare_fit_data,  # noqa: F401
+                   resolve_target, simulated_recording)
 from ._decide import Decision, decide  # noqa: F401
 from ._diagnose import DiagnosisResult, DiagnosisStep, diagnose  # noqa: F401
 from .hypotheses import EFFECTS, HYPOTHESES, Hypothesis, Param, Place  # noqa: F401

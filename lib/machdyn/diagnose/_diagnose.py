@@ -1,0 +1,339 @@
+"""``diagnose``: align, locate, explain (hypotheses), refit, decide, iterate — one call.
+
+See ``docs/diagnose.md`` for the method. The recording's sidecar maps each channel to a
+model coordinate (``dof``), quantity and unit; a channel with role ``drive`` whose ``dof``
+is a model input prescribes that input (the measured motion, cubic spline in time), the
+compared channel is the model's prediction of a measured one.
+"""
+from __future__ import annotations
+
+import dataclasses
+import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from machdyn.errors import MachdynInputError
+
+from ._align import CycleAlignment, align_recording
+from ._decide import decide
+from ._fit import CyclePredictor, fit_candidate, prepare_fit_data, resolve_target
+from ._locate import locate_mismatch
+from ._report import build_report
+from .hypotheses import get_hypotheses
+from .hypotheses.inputs import with_input_law
+
+__all__ = ["diagnose", "DiagnosisResult", "DiagnosisStep"]
+
+
+@dataclass
+class DiagnosisStep:
+    """One iteration: the mismatch it started from, the candidates, the decision."""
+
+    step: int
+    alignment: CycleAlignment
+    mismatch: object
+    fits: list
+    decision: object
+    base_prediction: np.ndarray
+    mismatch_after: object = None
+
+
+@dataclass
+class DiagnosisResult:
+    """What :func:`diagnose` found.
+
+    Attributes
+    ----------
+    report : dict
+        Validates against ``docs/diagnose.schema.json``.
+    verdict : str
+    best : CandidateFit or None
+        The first effect added (``report["best"]``).
+    steps : list of DiagnosisStep
+    model : Model
+        The base model with every accepted effect added.
+    alignment, mismatch
+        Of the base model.
+    runtime_s : float
+    """
+
+    report: dict
+    verdict: str
+    best: object
+    steps: list
+    model: object
+    alignment: object
+    mismatch: object
+    runtime_s: float = 0.0
+    files: dict = field(default_factory=dict)
+    base_prediction: np.ndarray | None = None
+    predictor: object = None
+
+    def write(self, out_dir, *, figures: bool = True) -> dict:
+        """Write ``report.json``, ``report.md`` and the figures to ``out_dir`` (atomic)."""
+        from ._write import write_outputs
+        self.files = write_outputs(self, out_dir, figures=figures)
+        return self.files
+
+
+def _load(model, recording):
+    if isinstance(model, (str, Path)):
+        from machdyn.models import load_model
+        model = load_model(model)
+    if isinstance(recording, (str, Path)):
+        from machdyn.io import load_recording
+        recording = load_recording(recording)
+    return model, recording
+
+
+def _apply_drives(model, recording):
+    """Channels with role 'drive' on a model input prescribe it (cubic spline in time)."""
+    from machdyn.models.laws import TimeTableLaw
+    label = getattr(recording, "path", None)
+    inputs = {i.id for i in model.inputs}
+    for name, ch in recording.channels.items():
+        if ch.role != "drive":
+            continue
+        if ch.dof not in inputs:
+            raise MachdynInputError(
+                f"drive channel '{name}' names '{ch.dof}', not an input of model '{model.name}'",
+                file=label, field=f"channels.{name}.dof",
+                fix=f"name one of the model's inputs ({', '.join(sorted(inputs)) or 'none'}) or "
+                    "set role 'measure'")
+        model = with_input_law(model, ch.dof, TimeTableLaw(np.asarray(recording.time_s) -
+                                                           float(recording.time_s[0]),
+                                                           np.asarray(ch.data), False))
+    return model
+
+
+def _cycle_frequency(recording, cycles_per_rev):
+    from machdyn.signal import tach_edge_times
+    if recording.tach_channel is not None:
+        edges = tach_edge_times(recording[recording.tach_channel], recording.fs_hz)
+        if edges.size >= 2:
+            return (edges.size - 1) / (edges[-1] - edges[0]) * cycles_per_rev
+    if recording.speed_hz is not None:
+        return recording.speed_hz * cycles_per_rev
+    raise MachdynInputError(
+        "the recording declares no speed and no tach: the cycle-based diagnosis needs the "
+        "machine's cycle (time-domain diagnosis of acyclic records is stage 3)",
+        file=getattr(recording, "path", None), field="speed",
+        fix="add \"speed\": {\"value\": ..., \"unit\": \"rpm\"} or a tach channel to the sidecar")
+
+
+def _check_periodic(model, f_cycle, recording):
+    """The model's inputs must repeat at the recording's cycle (same speed)."""
+    period = 1.0 / f_cycle
+    t = np.linspace(period, 2 * period, 257)
+    laws = [(i.id, i.law) for i in model.inputs]
+    laws += [(e.id, e.params["law"]) for e in model.elements if e.type == "external_force"]
+    for lid, law in laws:
+        x1 = np.asarray(law.evaluate(t)[0], float)
+        x2 = np.asarray(law.evaluate(t + period)[0], float)
+        span = max(float(np.ptp(x1)), float(np.max(np.abs(x1))), 1e-300)
+        if np.max(np.abs(x2 - x1)) > 1e-3 * span:
+            raise MachdynInputError(
+                f"model input '{lid}' does not repeat at the recording's cycle "
+                f"({f_cycle:.6g} cycles/s, {60 * f_cycle:.6g} rpm): the model runs at another speed",
+                file=getattr(recording, "path", None), field="speed",
+                fix="simulate the model at the recording's speed (e.g. the input law's speed "
+                    "argument), or check the sidecar's speed / cycles_per_rev")
+
+
+def _candidates(hyps, model, mismatch, alignment, sim, exclude=()):
+    out = []
+    for h in hyps:
+        try:
+            places = h.places(model, mismatch, sim)
+        except Exception:  # noqa: BLE001 - a hypothesis that does not fit this model is skipped
+            continue
+        for w in places:
+            try:
+                params = h.parameters(model, w, sim)
+                h.apply(model, w, {p.name: p.value for p in params})
+            except Exception:  # noqa: BLE001
+                continue
+            if (h.effect, w) in exclude:
+                continue
+            try:
+                sig = float(h.signature(alignment, mismatch, model, sim, w))
+            except Exception:  # noqa: BLE001
+                sig = 0.0
+            out.append((h.effect, w, params, sig))
+    out.sort(key=lambda c: -c[3])
+    return out
+
+
+def _run_fits(cands, model, predictor, data, *, jobs, seed, progress):
+    from tqdm.auto import tqdm
+    bar = tqdm(total=len(cands), desc="diagnose", disable=not progress, leave=False)
+    fits = []
+    try:
+        if jobs <= 1:
+            for k, (eff, w, params, sig) in enumerate(cands):
+                bar.set_postfix_str(f"fitting {eff}@{w.label}")
+                fits.append(fit_candidate(eff, w, params, model, predictor, data, signature=sig,
+                                          seed=seed + k))
+                bar.update()
+        else:
+            import multiprocessing as mp
+            ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else None
+            with ProcessPoolExecutor(max_workers=int(jobs), mp_context=ctx) as pool:
+                futs = {pool.submit(fit_candidate, eff, w, params, model, predictor, data,
+                                    signature=sig, seed=seed + k): (eff, w)
+                        for k, (eff, w, params, sig) in enumerate(cands)}
+                for fut in as_completed(futs):
+                    eff, w = futs[fut]
+                    fits.append(fut.result())
+                    bar.set_postfix_str(f"fitted {eff}@{w.label}")
+                    bar.update()
+            order = {(e, w): i for i, (e, w, _p, _s) in enumerate(cands)}
+            fits.sort(key=lambda f: order[(f.effect, f.where)])
+    finally:
+        bar.close()
+    return fits
+
+
+def diagnose(model, recording, *, channel=None, effects=None, jobs=1, false_alarm_rate=0.01,
+             seed=0, out_dir=None, progress=True, band_hz=None, cycles_per_rev=1,
+             max_steps=3, n_boot=None, max_candidates=60, figures=True) -> DiagnosisResult:
+    """Find where a model and a recording differ, name the missing physics, refit, iterate.
+
+    Parameters
+    ----------
+    model : Model or path
+        The base model (``docs/model-format.md``).
+    recording : Recording or path
+        The recording (SI CSV + sidecar, ``docs/recording-format.md``); needs a speed or a
+        tach (cycle).
+    channel : str, optional
+        Compared channel (default: the only measured channel with a ``dof``).
+    effects : list of str or str, optional
+        Hypotheses to try (default: the whole vocabulary, ``hypotheses.EFFECTS``).
+    jobs : int
+        Worker processes for the candidate fits.
+    false_alarm_rate : float
+        alpha: family-wise false-alarm rate of the locate step and level of the
+        candidates' held-out test.
+    seed : int
+        Seed of every random draw (sign flips).
+    out_dir : path, optional
+        Write ``report.json``, ``report.md`` and figures there.
+    progress : bool
+        tqdm bar naming the candidate being fitted.
+    band_hz : float or (lo, hi), optional
+        Band of interest, Hz (the recording must be sampled at >= twice its top). Default
+        ``0.4 fs``: clear of any anti-alias filter's roll-off, which the model does not have.
+    cycles_per_rev : int or 1/int
+        Machine cycles per tach/speed revolution.
+    max_steps : int
+        Most effects added one after the other.
+    n_boot : int, optional
+        Replicates of the locate step (default ``max(400, 20 / alpha)``).
+    max_candidates : int
+        Candidates refitted per step, best signatures first (the signature orders and
+        prunes, the refit decides).
+    figures : bool
+        Draw figures into ``out_dir``.
+
+    Returns
+    -------
+    DiagnosisResult
+
+    Raises
+    ------
+    MachdynInputError
+        A recording that does not fit the model: unknown channel or dof, a unit that is not
+        the model output's, a drive channel on a non-input, a record shorter than the
+        cycles the noise floor needs, a sample rate below twice the band of interest, a
+        model that runs at another speed, no speed/tach.
+    """
+    t_start = time.perf_counter()
+    alpha = float(false_alarm_rate)
+    model, recording = _load(model, recording)
+    hyps = get_hypotheses(effects)
+    target = resolve_target(model, recording, channel)
+    model = _apply_drives(model, recording)
+    f_cycle = _cycle_frequency(recording, float(cycles_per_rev))
+    _check_periodic(model, f_cycle, recording)
+    pred0 = CyclePredictor(target, f_cycle, 2048, 1023, 1, 0.0)
+    base0 = pred0.run(model)
+    raw_base = np.asarray(target.extract(base0.result), float)[base0.start_index:
+                                                               base0.start_index + base0.samples]
+    from ._align import _resample_cycle, _shift_cycles
+    raw_base = _shift_cycles(raw_base[None, :], 2 * np.pi * base0.shift_s * f_cycle)[0]
+    if band_hz is None:       # stay clear of the anti-alias / decimation roll-off near Nyquist
+        band_hz = 0.4 * recording.fs_hz
+    al = align_recording(recording, target.channel, raw_base, simulated_domain="cycle",
+                         band_hz=band_hz, cycles_per_rev=cycles_per_rev,
+                         simulated_unit=target.unit, simulated_dof=None)
+    predictor = CyclePredictor(target, f_cycle, al.samples_per_cycle, al.max_order,
+                               int(al.analysis_orders.min()), float(np.deg2rad(al.offset_deg)),
+                               output_samples=max(2048, 2 * al.samples_per_cycle))
+    mm = locate_mismatch(al, false_alarm_rate=alpha, seed=seed, n_boot=n_boot)
+    steps, current, al_k, mm_k, tried = [], model, al, mm, set()
+    base_pred = predictor.run(current).channel
+    for k in range(int(max_steps)):
+        if not mm_k.significant:
+            break
+        sim = predictor.run(current)
+        cands = _candidates(hyps, current, mm_k, al_k, sim, exclude=tried)[:int(max_candidates)]
+        data = prepare_fit_data(al_k)
+        fits = _run_fits(cands, current, predictor, data, jobs=jobs, seed=seed + 1000 * k,
+                         progress=progress)
+        dec = decide(fits, alpha)
+        steps.append(DiagnosisStep(k + 1, al_k, mm_k, fits, dec, sim.channel))
+        if dec.best is None:
+            break
+        tried.add((dec.best.effect, dec.best.where))
+        current = dec.best.model
+        new_pred = predictor.run(current).channel
+        al_k = dataclasses.replace(al_k, simulated_cycles=new_pred[None, :])
+        mm_k = locate_mismatch(al_k, false_alarm_rate=alpha, seed=seed + k + 1, n_boot=n_boot)
+        steps[-1].mismatch_after = mm_k
+    result = _assemble(model, recording, target, al, mm, steps, current, alpha)
+    result.runtime_s = time.perf_counter() - t_start
+    result.base_prediction = base_pred
+    result.predictor = predictor
+    if out_dir is not None:
+        result.write(out_dir, figures=figures)
+    return result
+
+
+def _assemble(model, recording, target, al, mm, steps, current, alpha):
+    first = steps[0] if steps else None
+    accepted = [s for s in steps if s.decision.best is not None]
+    if not mm.significant:
+        verdict, best, tied = "no_significant_mismatch", None, None
+    elif first is None:                       # located, nothing tried (max_steps=0)
+        verdict, best, tied = "missing_physics", None, None
+    elif accepted:
+        verdict, best, tied = "missing_physics", accepted[0].decision.best, None
+    elif first.decision.verdict == "ambiguous":
+        verdict, best, tied = "ambiguous", None, [f.label for f in first.decision.tied]
+    else:
+        verdict, best, tied = "no_significant_mismatch", None, None
+    candidates = [f.to_report() for f in first.decision.ranked] if first else []
+    sequence = None
+    if accepted:
+        sequence = []
+        for s in accepted:
+            b = s.decision.best
+            after = getattr(s, "mismatch_after", None)
+            sequence.append({"step": s.step, "effect": b.effect, "where": b.where.to_dict(),
+                             "nrmse_after": float(b.nrmse_after),
+                             "heldout_nrmse_after": float(b.heldout_nrmse_after),
+                             "bic_delta": float(b.bic_delta), "p_value": float(b.p_value),
+                             "mismatch_after": None if after is None else after.to_dict()})
+        last = steps[-1]
+        if last.decision.verdict == "ambiguous":
+            sequence[-1]["stopped"] = "ambiguous: " + ", ".join(f.label for f in last.decision.tied)
+    rec_info = {"file": None if recording.path is None else str(recording.path),
+                "channel": target.channel, "synthetic": recording.synthetic, "unit": target.unit}
+    report = build_report(mm, candidates=candidates, best=None if best is None else best.to_report(),
+                          tied=tied, sequence=sequence, verdict=verdict, nrmse_before=al.nrmse,
+                          recording=rec_info, model=str(model.source or model.name))
+    return DiagnosisResult(report, verdict, best, steps, current, al, mm)

@@ -1,0 +1,609 @@
+"""Refit: simulate an edited model, fit the hypothesis' parameters on training cycles, score
+on held-out cycles.
+
+* **Prediction** (:class:`CyclePredictor`): the model is simulated with the compiled FD
+  kernel for ``n_warm`` warm-up cycles plus one settled cycle (a deterministic model needs
+  no more: paper 1's third cycle agrees with its fourth to 0.2 %), the compared history (a coordinate's
+  position/velocity/acceleration, an input's reaction force, an element's force) is cut to
+  the settled cycle, resampled to the alignment's angle grid, band-limited to its orders and
+  shifted by the alignment's angle offset (estimated once, on the base model).
+* **Fit** (:func:`fit_candidate`): the TSA of the *training* cycles (even-numbered recorded
+  cycles) is fitted by bounded, scaled least squares (``scipy.optimize.least_squares``,
+  ``trf``, ``x_scale="jac"``; log parameters in ``ln``), after a coarse scan of the
+  hypothesis' main parameter(s) over their bounds (7 values, or a 7 x 7 grid for two) — coarse-to-fine, so a resonance
+  frequency or a clearance is not trapped in a local minimum. The time step is fixed per
+  candidate (stable at its parameter bounds) and the base model is re-simulated at the
+  same step, so discretisation never counts as improvement.
+* **Uncertainty**: the linearised sandwich over cycles, ``Cov(z) = A^-1 (cov_r(g_r)/N) A^-1``
+  with ``A = J^T J`` and ``g_r = J^T (R_r - mean R)`` the projection of each training cycle's
+  deviation — the cycle-to-cycle scatter itself, whatever the correlation within a cycle
+  (no effective sample size needed; equal to ``s^2 (J^T J)^-1`` for white noise).
+* **BIC** with the effective sample size: ``BIC = n_eff ln(RSS/n) + p ln(n_eff)``, ``n_eff``
+  from :func:`effective_sample_size` (``kind="variance"``, circular) of the pure-noise
+  difference ``TSA_train - TSA_heldout`` (the model cancels, the noise's correlation
+  remains), the same for every candidate; ``bic_delta = BIC(candidate) - BIC(base)``.
+* **Significance**: held-out improvement per cycle ``d_r = mean[(R_r - S_base)^2 -
+  (R_r - S_cand)^2]`` over the held-out (odd) cycles; p-value of ``mean d_r`` against random
+  sign flips of whole cycles (B = 1999), ``p = (1 + #{mean(eps d) >= mean d}) / (B + 1)``.
+"""
+from __future__ import annotations
+
+import copyreg
+import time
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from machdyn.errors import MachdynInputError
+from machdyn.integrators.decimation import auto_time_step
+from machdyn.integrators.stability import stable_time_step
+from machdyn.models.simulate import SAFETY, simulate
+from machdyn.units import dimension_of
+
+from ._align import _resample_cycle, _shift_cycles
+from ._metrics import effective_sample_size, nrmse
+from .hypotheses import HYPOTHESES
+from .hypotheses.base import CycleSimulation, band_limit
+
+__all__ = ["Target", "resolve_target", "CyclePredictor", "FitData", "CandidateFit",
+           "fit_candidate", "prepare_fit_data", "N_SIGN_FLIPS", "simulated_recording"]
+
+# Models hold MappingProxyType parameter maps; make them picklable for worker processes.
+def _mapping_proxy(d):
+    return MappingProxyType(d)
+
+
+copyreg.pickle(MappingProxyType, lambda m: (_mapping_proxy, (dict(m),)))
+
+N_SIGN_FLIPS = 1999
+_QUANTITY_WHAT = {"acceleration": "acceleration", "angular_acceleration": "acceleration",
+                  "velocity": "velocity", "angular_velocity": "velocity",
+                  "length": "position", "angle": "position",
+                  "force": "force", "torque": "force"}
+
+
+@dataclass(frozen=True)
+class Target:
+    """What the compared channel is in the model.
+
+    Attributes
+    ----------
+    channel : str
+    coordinate : str
+        Model id the channel's ``dof`` names (a dof, coupled coordinate, input or element).
+    what : str
+        ``position``, ``velocity``, ``acceleration`` (coordinates), ``reaction`` (input
+        force), ``force`` (element force).
+    unit : str
+        SI unit of the channel.
+    """
+
+    channel: str
+    coordinate: str
+    what: str
+    unit: str
+
+    def extract(self, result) -> np.ndarray:
+        """The compared history of a :class:`SimulationResult`."""
+        if self.what == "reaction":
+            return result.reaction(self.coordinate)
+        if self.what == "force":
+            return result.force(self.coordinate)
+        return result.coordinate(self.coordinate, self.what)
+
+
+def resolve_target(model, recording, channel=None) -> Target:
+    """Map a recording channel onto a model output (checks dof, quantity and unit).
+
+    Parameters
+    ----------
+    model : Model
+    recording : machdyn.io.Recording
+    channel : str, optional
+        Default: the only channel with role ``measure`` that names a ``dof``.
+
+    Raises
+    ------
+    MachdynInputError
+        No/ambiguous channel, unknown channel, a channel without ``dof`` or with a dof the
+        model does not have, a unit whose dimension is not a position, velocity,
+        acceleration or force, a force channel on a dof.
+    """
+    label = getattr(recording, "path", None)
+    if channel is None:
+        cands = [n for n, c in recording.channels.items() if c.role == "measure" and c.dof]
+        if len(cands) != 1:
+            raise MachdynInputError(
+                f"{'no' if not cands else 'several'} measured channel(s) with a dof: "
+                f"{', '.join(cands) or '(none)'}", file=label, field="channel",
+                fix="name the compared channel (--channel NAME) and give it a dof in the sidecar")
+        channel = cands[0]
+    if channel not in recording.channels:
+        raise MachdynInputError(f"no channel '{channel}' (channels: {', '.join(recording.channels)})",
+                                file=label, field="channel", fix="name a recorded channel")
+    ch = recording.channels[channel]
+    if ch.role == "tach":
+        raise MachdynInputError(f"channel '{channel}' is the tach", file=label, field="channel",
+                                fix="compare a measured channel, not the once-per-rev signal")
+    if not ch.dof:
+        raise MachdynInputError(f"channel '{channel}' has no dof: the model output it measures "
+                                "is unknown", file=label, field=f"channels.{channel}.dof",
+                                fix="add \"dof\": \"<model coordinate id>\" to the channel in the sidecar")
+    coords = set(model.coordinate_ids) - {"ground"}
+    elements = {e.id for e in model.elements}
+    if ch.dof not in coords | elements:
+        raise MachdynInputError(
+            f"channel '{channel}' measures dof '{ch.dof}', which model '{model.name}' does not have",
+            file=label, field=f"channels.{channel}.dof",
+            fix=f"use one of the model's coordinates: {', '.join(sorted(coords))}")
+    try:
+        dim = dimension_of(ch.unit)
+    except MachdynInputError:
+        dim = None
+    what = _QUANTITY_WHAT.get(dim)
+    if what is None:
+        raise MachdynInputError(
+            f"channel '{channel}' is in '{ch.unit}' ({dim}); a model predicts positions, "
+            "velocities, accelerations and forces", file=label, field=f"channels.{channel}.unit",
+            fix="compare a displacement, velocity, acceleration or force channel (unit m, m/s, "
+                "m/s^2, N or the rotational ones)")
+    inputs = {i.id for i in model.inputs}
+    if what == "force":
+        if ch.dof in inputs:
+            what = "reaction"
+        elif ch.dof not in elements:
+            raise MachdynInputError(
+                f"channel '{channel}' is a force on '{ch.dof}': the model outputs forces of "
+                "elements and drive (reaction) forces of inputs", file=label,
+                field=f"channels.{channel}.dof",
+                fix=f"give an element id or an input id ({', '.join(sorted(inputs)) or 'none'})")
+    elif ch.dof in elements:
+        raise MachdynInputError(f"channel '{channel}' ({ch.unit}) names element '{ch.dof}'",
+                                file=label, field=f"channels.{channel}.dof",
+                                fix="a motion channel names a coordinate (dof, coupling or input)")
+    elif what == "acceleration" and ch.dof in inputs:
+        raise MachdynInputError(f"channel '{channel}' is the acceleration of the prescribed "
+                                f"input '{ch.dof}': the model does not predict it", file=label,
+                                field=f"channels.{channel}.dof",
+                                fix="compare a free coordinate or the input's reaction force")
+    kind_dims = {"acceleration": "acceleration", "velocity": "velocity", "position": "length"}
+    rot = {"acceleration": "angular_acceleration", "velocity": "angular_velocity", "position": "angle"}
+    kind = None
+    for d in model.dofs:
+        if d.id == ch.dof:
+            kind = d.kind
+    if what in kind_dims and kind is not None:
+        expected = rot[what] if kind == "rotational" else kind_dims[what]
+        if dim != expected:
+            raise MachdynInputError(
+                f"channel '{channel}' is in {ch.unit} ({dim}) but dof '{ch.dof}' is {kind}",
+                file=label, field=f"channels.{channel}.unit",
+                fix=f"a {kind} dof's {what} is in {expected}")
+    return Target(channel, ch.dof, what, ch.unit)
+
+
+@dataclass(frozen=True)
+class CyclePredictor:
+    """Simulates a model for ``n_warm`` cycles + one settled cycle and maps it onto the grid.
+
+    Attributes
+    ----------
+    target : Target
+    cycle_frequency_hz : float
+    samples_per_cycle, max_order, min_order : int
+    offset_rad : float
+        Alignment offset (``recorded(theta) ~ simulated(theta - offset)``), rad.
+    n_warm : int
+        Warm-up cycles (default 2: paper 1's third cycle agrees with the fourth to 0.2 %; with
+        friction one warm-up cycle leaves the held-out NRMSE 0.01 above its settled value).
+    output_samples : int
+        Model output samples per cycle.
+    """
+
+    target: Target
+    cycle_frequency_hz: float
+    samples_per_cycle: int
+    max_order: int
+    min_order: int = 1
+    offset_rad: float = 0.0
+    n_warm: int = 2
+    output_samples: int = 2048
+
+    @property
+    def output_rate_hz(self) -> float:
+        """Model output rate, Hz."""
+        return self.output_samples * self.cycle_frequency_hz
+
+    def time_step(self, models) -> tuple:
+        """(dt, StabilityLimit) stable for every model of ``models`` (the smallest limit)."""
+        lims = [stable_time_step(m) for m in models]
+        lim = min(lims, key=lambda x: x.dt_max_s)
+        return auto_time_step(lim.dt_max_s, self.output_rate_hz, SAFETY), lim
+
+    def run(self, model, *, dt_s=None, stability=None, offset_rad=None) -> CycleSimulation:
+        """Simulate and return the settled cycle (``.channel`` on the angle grid).
+
+        Parameters
+        ----------
+        model : Model
+        dt_s : float, optional
+            Integration step (default: automatic).
+        stability : StabilityLimit, optional
+        offset_rad : float, optional
+            Override of :attr:`offset_rad` (0 for the un-aligned base cycle).
+        """
+        period = 1.0 / self.cycle_frequency_hz
+        n = self.output_samples
+        res = simulate(model, (self.n_warm + 1) * period + 24.0 / self.output_rate_hz,
+                       dt_s=dt_s, output_rate_hz=self.output_rate_hz, stability=stability)
+        t0 = float(res.time_s[0])
+        start = int(np.ceil((self.n_warm * period - t0) * self.output_rate_hz - 1e-9))
+        shift = t0 + start / self.output_rate_hz - self.n_warm * period
+        off = self.offset_rad if offset_rad is None else offset_rad
+        sim = CycleSimulation(res, start, n, shift, self.samples_per_cycle, off,
+                              self.max_order, self.cycle_frequency_hz)
+        seg = np.asarray(self.target.extract(res), float)[start:start + n]
+        if seg.size < n or not np.all(np.isfinite(seg)):
+            raise MachdynInputError("the simulation diverged or ended early", field="model",
+                                    fix="check the edited parameters")
+        cyc = _resample_cycle(seg[None, :], self.samples_per_cycle)
+        # sample j sits at model angle 2 pi (j / m + shift f): c(theta) = x(theta + delta), and
+        # recorded(phi) = x(phi - off) = c(phi - off - delta): shift by off + delta
+        cyc = _shift_cycles(cyc, 2 * np.pi * shift * self.cycle_frequency_hz + off)[0]
+        sim.channel = band_limit(cyc, self.max_order)
+        return sim
+
+
+@dataclass
+class FitData:
+    """Training / held-out data of one alignment (all on the angle grid, analysis band).
+
+    Attributes
+    ----------
+    train_cycles, heldout_cycles : ndarray (n, M)
+    train_tsa, heldout_tsa : ndarray (M,)
+    sigma : float
+        RMS noise floor of the training TSA (normalises the least-squares residual).
+    n_eff : float
+        Effective sample size (variance kind) of the TSA noise.
+    max_order, min_order : int
+    """
+
+    train_cycles: np.ndarray
+    heldout_cycles: np.ndarray
+    train_tsa: np.ndarray
+    heldout_tsa: np.ndarray
+    sigma: float
+    n_eff: float
+    max_order: int
+    min_order: int
+
+    def band(self, x):
+        """Analysis band (orders min_order ... max_order) of one or more cycles."""
+        x = np.asarray(x, float)
+        if x.ndim == 1:
+            return band_limit(x, self.max_order, self.min_order)
+        spec = np.fft.rfft(x, axis=-1)
+        spec[..., self.max_order + 1:] = 0
+        spec[..., :self.min_order] = 0
+        return np.fft.irfft(spec, n=x.shape[-1], axis=-1)
+
+
+def prepare_fit_data(alignment) -> FitData:
+    """Split the recorded cycles: even -> training, odd -> held-out (interleaved, so slow
+    drifts affect both alike)."""
+    n = alignment.n_cycles
+    tr, ho = np.arange(0, n, 2), np.arange(1, n, 2)
+    mo, lo = int(alignment.max_order), int(alignment.analysis_orders.min())
+    d = FitData(alignment.recorded_cycles[tr], alignment.recorded_cycles[ho],
+                alignment.recorded_cycles[tr].mean(0), alignment.recorded_cycles[ho].mean(0),
+                1.0, 1.0, mo, lo)
+    dev = d.band(d.train_cycles - d.train_tsa)
+    d.sigma = float(np.sqrt(np.mean(dev.var(axis=0, ddof=1) / tr.size))) or 1.0
+    noise = d.band(d.train_tsa - d.heldout_tsa)
+    d.n_eff = effective_sample_size(noise, kind="variance", circular=True) if np.any(noise) \
+        else float(alignment.samples_per_cycle)
+    return d
+
+
+@dataclass
+class CandidateFit:
+    """The refit of one (hypothesis, place): fitted values, scores, predictions."""
+
+    effect: str
+    where: object
+    params: dict = field(default_factory=dict)      # name -> dict(value, std, unit, ...)
+    nrmse_before: float = float("nan")
+    nrmse_after: float = float("nan")
+    heldout_nrmse_before: float = float("nan")
+    heldout_nrmse_after: float = float("nan")
+    bic_delta: float = float("inf")
+    p_value: float = 1.0
+    n_eff: float = float("nan")
+    n_params: int = 0
+    signature: float = 0.0
+    improvement: np.ndarray | None = None          # d_r per held-out cycle
+    heldout_sq_error: np.ndarray | None = None     # per held-out cycle, candidate
+    predicted: np.ndarray | None = None
+    base_predicted: np.ndarray | None = None
+    model: object = None
+    description: str = ""
+    nfev: int = 0
+    runtime_s: float = 0.0
+    error: str | None = None
+
+    @property
+    def label(self) -> str:
+        """``effect@place``."""
+        return f"{self.effect}@{self.where.label}"
+
+    @property
+    def significant_vs_base(self) -> bool:
+        """Held-out better than the base model (p below the level is checked by the decision)."""
+        return self.error is None and self.heldout_nrmse_after < self.heldout_nrmse_before
+
+    def to_report(self) -> dict:
+        """The schema's ``candidate`` object."""
+        fin = lambda v: float(v) if np.isfinite(v) else None  # noqa: E731
+        return {"effect": self.effect, "where": self.where.to_dict(),
+                "params": {k: {kk: vv for kk, vv in v.items() if kk in ("value", "std", "unit", "source")}
+                           for k, v in self.params.items()},
+                "nrmse_before": float(self.nrmse_before) if np.isfinite(self.nrmse_before) else 0.0,
+                "nrmse_after": float(self.nrmse_after) if np.isfinite(self.nrmse_after) else 0.0,
+                "heldout_nrmse_before": fin(self.heldout_nrmse_before),
+                "heldout_nrmse_after": fin(self.heldout_nrmse_after),
+                "bic_delta": float(self.bic_delta) if np.isfinite(self.bic_delta) else 1e300,
+                "significance": {"p_value": float(self.p_value),
+                                 "method": f"sign-flip over {0 if self.improvement is None else self.improvement.size} "
+                                           f"held-out cycles of the per-cycle improvement, B={N_SIGN_FLIPS}",
+                                 "n_eff": fin(self.n_eff)},
+                "signature": float(self.signature), "n_params": int(self.n_params),
+                "description": self.description, "error": self.error,
+                "fit": {"nfev": int(self.nfev), "runtime_s": float(self.runtime_s)}}
+
+
+def _to_z(p, v):
+    return np.log(v) if p.log else v / _lin_scale(p)
+
+
+def _from_z(p, z):
+    return float(np.exp(z)) if p.log else float(z * _lin_scale(p))
+
+
+def _lin_scale(p):
+    return max(abs(p.value), (p.hi - p.lo) / 20.0, 1e-300)
+
+
+def _corners(params, free):
+    lo = {p.name: (p.lo if i in free else p.value) for i, p in enumerate(params)}
+    hi = {p.name: (p.hi if i in free else p.value) for i, p in enumerate(params)}
+    return lo, hi
+
+
+#: A candidate's time step may be at most this much smaller than the base model's: bounds
+#: that would need a smaller step (a very stiff contact, a huge film damping) are narrowed
+#: toward the initial value (simulating 10x longer per evaluation is not worth it).
+MIN_DT_RATIO = 0.25
+
+
+def _stable_bounds(hyp, model, where, params, free, predictor):
+    """Narrow the bounds so every corner keeps dt >= MIN_DT_RATIO x the base model's dt."""
+    import dataclasses as dc
+    dt_base, _ = predictor.time_step([model])
+    params = list(params)
+    for _ in range(8):
+        lo_v, hi_v = _corners(params, free)
+        models, bad = [model], []
+        for side, vals in (("lo", lo_v), ("hi", hi_v), ("init", {p.name: p.value for p in params})):
+            try:
+                models.append(hyp.apply(model, where, vals))
+            except (MachdynInputError, ValueError):
+                continue
+        dt, lim = predictor.time_step(models)
+        if dt >= MIN_DT_RATIO * dt_base:
+            return params, dt, lim
+        # find the offending side by checking each corner alone, and halve it toward the start
+        for side, vals in (("lo", lo_v), ("hi", hi_v)):
+            try:
+                d, _ = predictor.time_step([model, hyp.apply(model, where, vals)])
+            except (MachdynInputError, ValueError):
+                d = 0.0
+            if d < MIN_DT_RATIO * dt_base:
+                bad.append(side)
+        for i in free:
+            p = params[i]
+            if "hi" in bad:
+                hi = np.sqrt(p.hi * p.value) if p.log else 0.5 * (p.hi + p.value)
+                params[i] = p = dc.replace(p, hi=max(hi, p.value))
+            if "lo" in bad:
+                lo = np.sqrt(p.lo * p.value) if p.log else 0.5 * (p.lo + p.value)
+                params[i] = dc.replace(p, lo=min(lo, p.value))
+    return params, dt, lim
+
+
+def _sign_flip_p(d, rng, n_flips=N_SIGN_FLIPS):
+    obs = d.mean()
+    eps = rng.choice(np.array([-1.0, 1.0]), size=(n_flips, d.size))
+    null = eps @ d / d.size
+    return float((1 + np.count_nonzero(null >= obs - 1e-15 * abs(obs))) / (n_flips + 1))
+
+
+def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data: FitData, *,
+                  signature=0.0, seed=0, max_nfev=40, n_coarse=7, describe_sim=None) -> CandidateFit:
+    """Fit one candidate and score it (see the module docstring).
+
+    Parameters
+    ----------
+    effect : str
+        Hypothesis name (a key of ``HYPOTHESES``).
+    where : Place
+    params : list of Param
+        From ``hypothesis.parameters(model, where, sim)`` (lo == hi: fixed).
+    model : Model
+        The base model.
+    predictor : CyclePredictor
+    data : FitData
+    signature : float
+        The hypothesis' signature score (reported).
+    seed : int
+        Seed of the sign flips.
+    max_nfev : int
+        Least-squares evaluations per free parameter.
+    n_coarse : int
+        Values of the coarse scan.
+
+    Returns
+    -------
+    CandidateFit
+        ``error`` set (and scores left at "no improvement") when the candidate cannot be
+        simulated.
+    """
+    t_start = time.perf_counter()
+    hyp = HYPOTHESES[effect]
+    out = CandidateFit(effect, where, signature=float(signature))
+    free = [i for i, p in enumerate(params) if p.hi > p.lo]
+    out.n_params = len(free)
+    fixed = {p.name: p.value for p in params}
+    nfev = [0]
+    try:
+        params, dt, lim = _stable_bounds(hyp, model, where, params, free, predictor)
+        fixed = {p.name: p.value for p in params}
+        base = predictor.run(model, dt_s=dt, stability=lim).channel
+        y_tr = data.band(data.train_tsa)
+
+        def values(z):
+            v = dict(fixed)
+            for zi, i in zip(z, free):
+                v[params[i].name] = float(np.clip(_from_z(params[i], zi), params[i].lo, params[i].hi))
+            return v
+
+        def predict(z):
+            nfev[0] += 1
+            return predictor.run(hyp.apply(model, where, values(z)), dt_s=dt, stability=lim).channel
+
+        big = None
+
+        def resid(z):
+            nonlocal big
+            try:
+                r = (y_tr - data.band(predict(z))) / data.sigma
+            except (MachdynInputError, ValueError, FloatingPointError):
+                r = None
+            if r is None or not np.all(np.isfinite(r)):
+                if big is None:
+                    big = np.full(y_tr.size, 10.0 * np.sqrt(np.mean(((y_tr - data.band(base)) /
+                                                                      data.sigma) ** 2)) + 10.0)
+                return big
+            return r
+
+        z0 = np.array([_to_z(params[i], params[i].value) for i in free])
+        zlo = np.array([_to_z(params[i], params[i].lo) for i in free])
+        zhi = np.array([_to_z(params[i], params[i].hi) for i in free])
+        if free:
+            best_z, best_c = z0, float(np.sum(resid(z0) ** 2))
+            axes = [free.index(i) for i in hyp.coarse_parameters if i in free][:2]
+            if axes and n_coarse > 1:
+                grids = [np.linspace(zlo[j], zhi[j], n_coarse)
+                         for a, j in enumerate(axes)]
+                for point in np.array(np.meshgrid(*grids, indexing="ij")).reshape(len(axes), -1).T:
+                    z = z0.copy()
+                    z[axes] = point
+                    c = float(np.sum(resid(z) ** 2))
+                    if c < best_c:
+                        best_z, best_c = z, c
+            start = np.clip(best_z, zlo + 1e-9 * (zhi - zlo), zhi - 1e-9 * (zhi - zlo))
+            ls = least_squares(resid, start, bounds=(zlo, zhi), x_scale="jac", diff_step=1e-3,
+                               method="trf", max_nfev=max_nfev * len(free), xtol=1e-6, ftol=1e-8)
+            z_hat, jac = ls.x, ls.jac
+        else:
+            z_hat, jac = np.zeros(0), np.zeros((y_tr.size, 0))
+        vals = values(z_hat)
+        out.model = hyp.apply(model, where, vals)
+        cand = predictor.run(out.model, dt_s=dt, stability=lim)
+        s_c = cand.channel
+        # uncertainty: sandwich over training cycles
+        dev = data.band(data.train_cycles - data.train_tsa) / data.sigma     # (N, M)
+        std_z = np.full(len(free), np.nan)
+        if free:
+            a = jac.T @ jac
+            g = dev @ jac                                                     # (N, p)
+            meat = np.cov(g, rowvar=False, ddof=1).reshape(len(free), len(free)) / dev.shape[0]
+            a_inv = np.linalg.pinv(a)
+            std_z = np.sqrt(np.clip(np.diag(a_inv @ meat @ a_inv), 0, None))
+        for i, p in enumerate(params):
+            if i in free:
+                k = free.index(i)
+                v = vals[p.name]
+                sd = v * std_z[k] if p.log else std_z[k] * _lin_scale(p)
+                at_bound = abs(z_hat[k] - zlo[k]) < 1e-6 * (zhi[k] - zlo[k]) or \
+                    abs(z_hat[k] - zhi[k]) < 1e-6 * (zhi[k] - zlo[k])
+                out.params[p.name] = {"value": float(v), "std": float(sd) if np.isfinite(sd) else None,
+                                      "unit": p.unit, "source": p.description + (" [at bound]" if at_bound else ""),
+                                      "nominal": p.nominal, "initial": p.value}
+        # scores
+        out.predicted, out.base_predicted = s_c, base
+        full = lambda x: band_limit(x, data.max_order)  # noqa: E731  (orders 0..max, NRMSE)
+        out.nrmse_before = nrmse(full(data.train_tsa), full(base))
+        out.nrmse_after = nrmse(full(data.train_tsa), full(s_c))
+        out.heldout_nrmse_before = nrmse(full(data.heldout_tsa), full(base))
+        out.heldout_nrmse_after = nrmse(full(data.heldout_tsa), full(s_c))
+        rss_b = float(np.sum((y_tr - data.band(base)) ** 2))
+        rss_c = float(np.sum((y_tr - data.band(s_c)) ** 2))
+        out.n_eff = data.n_eff
+        out.bic_delta = data.n_eff * np.log(max(rss_c, 1e-300) / max(rss_b, 1e-300)) + \
+            out.n_params * np.log(data.n_eff)
+        ho = data.band(data.heldout_cycles)
+        e_b = np.mean((ho - data.band(base)) ** 2, axis=1)
+        e_c = np.mean((ho - data.band(s_c)) ** 2, axis=1)
+        out.improvement, out.heldout_sq_error = e_b - e_c, e_c
+        out.p_value = _sign_flip_p(out.improvement, np.random.default_rng(seed))
+        out.description = hyp.describe(where, vals, cand)
+    except Exception as exc:  # noqa: BLE001 - a candidate that cannot run is reported, not fatal
+        out.error = f"{type(exc).__name__}: {exc}"
+    out.nfev, out.runtime_s = nfev[0], time.perf_counter() - t_start
+    return out
+
+
+def simulated_recording(model, *, channel_dof, quantity="acceleration", n_cycles,
+                        cycle_frequency_hz, fs_hz=10000.0, noise_sigma=0.0, seed=0,
+                        source="machdyn.diagnose.simulated_recording") -> "Recording":
+    """A **synthetic** recording of a model: one channel + white Gaussian noise (seeded).
+
+    Parameters
+    ----------
+    model : Model
+        The "true" machine.
+    channel_dof : str
+        Coordinate the channel measures.
+    quantity : {"acceleration", "velocity", "displacement"}
+    n_cycles : float
+        Record length in cycles.
+    cycle_frequency_hz : float
+        Speed (one cycle per revolution), rev/s; written as the sidecar's speed.
+    fs_hz : float
+        Sample rate, Hz.
+    noise_sigma : float
+        Standard deviation of the added noise, SI unit of the channel.
+    seed : int
+        Seed of the noise (numpy ``default_rng``).
+
+    Returns
+    -------
+    machdyn.io.Recording
+        Channel ``"signal"`` with ``dof = channel_dof``, ``synthetic=True``.
+    """
+    from machdyn.io import Recording
+    what = {"acceleration": "acceleration", "velocity": "velocity", "displacement": "position"}[quantity]
+    res = simulate(model, n_cycles / cycle_frequency_hz, output_rate_hz=fs_hz)
+    # output samples sit at block centres; a cubic spline puts them on k / fs (cycle angle 0
+    # at t = 0) with negligible loss in the band below 0.4 fs
+    from scipy.interpolate import CubicSpline
+    n = int(round(n_cycles / cycle_frequency_hz * fs_hz))
+    y = CubicSpline(res.time_s, res.coordinate(channel_dof, what))(np.arange(n) / fs_hz)
+    y = y + np.random.default_rng(seed).normal(0.0, noise_sigma, y.size)
+    return Recording.from_arrays(fs_hz, {"signal": y}, quantities={"signal": quantity},
+                                 dofs={"signal": channel_dof}, synthetic=True,
+                                 source=f"{source}: model {model.name}, noise {noise_sigma:g}, seed {seed}",
+                                 speed_hz=cycle_frequency_hz)

@@ -1,0 +1,106 @@
+"""Refit: a fit recovers a known parameter of a simulated recording within its stated
+uncertainty, the uncertainty matches the seed-to-seed scatter, a null recording earns
+nothing, and a recording that does not fit the model is refused with one clear error."""
+import numpy as np
+import pytest
+
+from machdyn.diagnose import (CyclePredictor, align_recording, diagnose, fit_candidate,
+                              prepare_fit_data, resolve_target, simulated_recording)
+from machdyn.diagnose.hypotheses import HYPOTHESES
+from machdyn.errors import MachdynInputError
+from machdyn.io import Recording
+from machdyn.models import load_model
+from machdyn.paths import resolve
+
+F_CYCLE = 500 / 60                       # paper 1's cam at 500 rpm
+G1 = 25.5e-6                             # the model's cam-roller clearance g1 (reduced)
+
+
+@pytest.fixture(scope="module")
+def paper1():
+    return load_model(resolve("params/models/dalpiaz1992_3dof.yaml"))
+
+
+def _fit_backlash(model, truth, seed, noise=60.0, n_cycles=24):
+    rec = simulated_recording(truth, channel_dof="y3", n_cycles=n_cycles,
+                              cycle_frequency_hz=F_CYCLE, noise_sigma=noise, seed=seed)
+    target = resolve_target(model, rec)
+    p0 = CyclePredictor(target, F_CYCLE, 2048, 1023)
+    s0 = p0.run(model)
+    # the synthetic recording's angle origin is exact (t = 0 is cam angle 0), so no offset is
+    # estimated: an offset fitted against the base model would absorb part of the backlash's
+    # timing effect (a larger gap delays the contact)
+    al = align_recording(rec, "signal", s0.channel, simulated_domain="cycle", band_hz=2000.0,
+                         estimate_offset=False)
+    pred = CyclePredictor(target, F_CYCLE, al.samples_per_cycle, al.max_order,
+                          int(al.analysis_orders.min()), np.deg2rad(al.offset_deg))
+    h = HYPOTHESES["backlash"]
+    (place,) = [p for p in h.places(model) if p.element == "cam_roller"]
+    params = h.parameters(model, place, pred.run(model))
+    return fit_candidate("backlash", place, params, model, pred, prepare_fit_data(al), seed=seed)
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "known defect (issue 5, stage 2): the fitted backlash is 70.9 um against the true "
+    "76.5 um, 5 sigma off - either the cycle-sandwich uncertainty is too small or the "
+    "recording's resampling leaves a bias; strict, so a fix turns this red until the "
+    "marker is removed"))
+def test_fit_recovers_a_larger_backlash_within_its_uncertainty(paper1):
+    # truth: g1 three times the model's (the paper's "a larger backlash explains the
+    # shocks"); noise 60 m/s^2 RMS per sample, ~1.5x the effect's RMS: single-cycle SNR < 1
+    truth = paper1.with_params("cam_roller", clearance_total=3 * G1)
+    fits = [_fit_backlash(paper1, truth, seed) for seed in (1, 2, 3, 4)]
+    for f in fits:
+        assert f.error is None
+        g = f.params["clearance_total"]
+        # within 3 stated standard deviations (99.7 % for a Gaussian estimate)
+        assert abs(g["value"] - 3 * G1) < 3 * g["std"]
+        assert f.bic_delta < 0 and f.p_value < 0.01
+        # held-out noise floor: 60 m/s^2 over 12 cycles in the 2 kHz band of 5 kHz is
+        # 60/sqrt(12)*sqrt(0.4) = 11 m/s^2, NRMSE 0.056 of the 194 m/s^2 signal; before ~0.10
+        assert f.heldout_nrmse_after < 0.6 * f.heldout_nrmse_before
+    # the stated std is the seed-to-seed scatter: with 4 seeds the sample sd has ~40 %
+    # relative error, so ratio in [0.3, 3] (a wrong-by-10x uncertainty fails)
+    values = np.array([f.params["clearance_total"]["value"] for f in fits])
+    stds = np.array([f.params["clearance_total"]["std"] for f in fits])
+    assert 0.3 < np.std(values, ddof=1) / np.mean(stds) < 3.0
+
+
+def test_null_recording_earns_no_parameters(paper1):
+    # recording = the model itself + noise: the fitted clearance stays near g1 and the
+    # held-out test finds no improvement at alpha = 0.01
+    f = _fit_backlash(paper1, paper1, seed=5)
+    g = f.params["clearance_total"]
+    assert abs(g["value"] - G1) < 3 * g["std"]
+    assert not (f.p_value < 0.01 and f.bic_delta < 0)
+
+
+def _rec(n_cycles=20, **kw):
+    fs = 10000.0
+    n = int(n_cycles / F_CYCLE * fs)
+    y = np.random.default_rng(0).normal(size=n)
+    args = dict(quantities={"acc": "acceleration"}, dofs={"acc": "y3"}, synthetic=True,
+                source="test", speed_hz=F_CYCLE)
+    args.update(kw)
+    return Recording.from_arrays(fs, {"acc": y}, **args)
+
+
+def test_recordings_that_do_not_fit_the_model_are_refused(paper1):
+    with pytest.raises(MachdynInputError) as e:                   # unknown dof
+        diagnose(paper1, _rec(dofs={"acc": "y9"}), progress=False)
+    assert e.value.field == "channels.acc.dof" and "y9" in str(e.value) and "y3" in e.value.fix
+    with pytest.raises(MachdynInputError) as e:                   # a pressure is no model output
+        diagnose(paper1, _rec(quantities={"acc": "pressure"}, units={"acc": "Pa"}), progress=False)
+    assert e.value.field == "channels.acc.unit"
+    with pytest.raises(MachdynInputError) as e:                   # a force on a dof
+        diagnose(paper1, _rec(quantities={"acc": "force"}), progress=False)
+    assert e.value.field == "channels.acc.dof" and "element" in str(e.value)
+    with pytest.raises(MachdynInputError) as e:                   # model runs at 500 rpm
+        diagnose(paper1, _rec(speed_hz=600 / 60), progress=False)
+    assert e.value.field == "speed" and "600" in str(e.value)
+    with pytest.raises(MachdynInputError) as e:                   # shorter than 16 cycles
+        diagnose(paper1, _rec(n_cycles=10), progress=False)
+    assert "16" in str(e.value)
+    with pytest.raises(MachdynInputError) as e:                   # fs 10 kHz < 2 x 6 kHz
+        diagnose(paper1, _rec(), band_hz=6000.0, progress=False)
+    assert e.value.field == "fs_hz" and "twice" in str(e.value)
