@@ -216,3 +216,38 @@ def test_bad_inputs_name_the_field():
     with pytest.raises(MachdynInputError) as exc:
         shock_instants_s(np.zeros(100), 1000.0, [(0.2, 0.3)])
     assert exc.value.field == "search_windows_s"
+
+
+@pytest.mark.parametrize("condition", ["sound", "increased"])
+def test_model_cycle_of_figs_5_6_is_settled(condition):
+    # The model pattern (a) of Figs 5-8 is the last of MODEL_REVOLUTIONS revolutions
+    # simulated from rest (response_patterns). Criterion (stated with MODEL_REVOLUTIONS):
+    # that cycle differs from the NEXT one by < 0.5 % (RMS of the difference / RMS of the
+    # cycle) and its post-reversal 100-200 Hz oscillation RMS (the Figs 5-6 metric) by < 1 %.
+    # Measured at seed 0, 500 rpm: 0.13 % / 0.14 % and 0.3 % / 0.1 % (sound / increased), so
+    # the bounds leave ~4x margin; the model's g2 = 60 um rod rattle keeps a non-periodic
+    # 0.1-0.6 % floor, so a much tighter bound would test chaos, not settling. The test can
+    # fail: the FIRST revolution from rest differs from the second by 1.6 % / 5.0 %
+    # (asserted below as > 1 %), i.e. a pattern taken too early is caught.
+    from machdyn.models import simulate
+    from machdyn.studies import MODEL_REVOLUTIONS, model_member_cycle, paper_model
+    rpm, fs = 500.0, 12800.0            # response_patterns' output rate at 500 rpm
+    model = paper_model(condition, speed_rpm=rpm, seed=0)
+    n = MODEL_REVOLUTIONS + 1
+    sim = simulate(model, n * 60.0 / rpm + 2.0 / fs, output_rate_hz=fs)
+    cycles = [model_member_cycle(sim, speed_rpm=rpm, revolution=k) for k in range(n)]
+    theo = theoretical_member_cycle(model, speed_rpm=rpm)
+    windows = post_reversal_windows_s(rpm)
+
+    def change(a, b):
+        x, y = a.acceleration_m_s2, b.acceleration_m_s2
+        return np.sqrt(np.mean((y - x) ** 2)) / np.sqrt(np.mean(x ** 2))
+
+    def osc(c):
+        return oscillation_amplitude(c.acceleration_m_s2 - theo.acceleration_m_s2, c.fs_hz,
+                                     windows)
+
+    used, nxt = cycles[MODEL_REVOLUTIONS - 1], cycles[MODEL_REVOLUTIONS]
+    assert change(used, nxt) < 0.005
+    assert abs(osc(nxt) / osc(used) - 1) < 0.01
+    assert change(cycles[0], cycles[1]) > 0.01

@@ -50,7 +50,19 @@ __all__ = ["MemberCycle", "DEFAULT_SAMPLES_PER_REV", "cycle_from_record", "model
            "post_reversal_windows_s", "contact_side_changes_s", "oscillation_amplitude",
            "spectral_peak", "band_amplitude_ratio", "ResponsePatterns", "response_patterns",
            "pattern_metrics", "FN1_BAND_HZ", "SECOND_RESONANCE_SEARCH_HZ", "SECOND_RESONANCE_HZ",
-           "FN2_BAND_HZ", "HF_BAND_HZ"]
+           "FN2_BAND_HZ", "HF_BAND_HZ", "MODEL_REVOLUTIONS"]
+
+#: Revolutions of the paper model simulated from rest for the model patterns (a) of Figs 5-8;
+#: the last one is kept. Settling criterion: the kept cycle differs from the next one by
+#: < 0.5 % (RMS of the difference / RMS of the cycle) and its post-reversal oscillation RMS
+#: (100-200 Hz, the Figs 5-6 metric) by < 1 %. Measured (seed 0, 500 rpm, 12.8 kHz; pinned by
+#: tests/test_study_response.py): revolution 1 -> 2 changes by 1.6 % (sound) / 5.0 %
+#: (increased), oscillation RMS 81 -> 78 m/s^2 for the increased backlash; revolution 3 -> 4
+#: (the kept cycle -> the next) by 0.13 % / 0.14 %, oscillation RMS 0.3 % / 0.1 %. Later
+#: revolutions do not settle further: the model's rod backlash g2 = 60 um keeps a small
+#: non-periodic rattle (0.17 % persistent for the increased backlash, slowly growing to
+#: 0.6 % by revolution 16 for the sound one).
+MODEL_REVOLUTIONS = 3
 
 #: Angle samples per cycle: 1500 x 8.33 Hz = 12.5 kHz <= the bench's 12.8 kHz recording rate
 #: (the order band of ``angle_resample`` must stay below the record's Nyquist, with 2.4 %
@@ -649,7 +661,8 @@ class ResponsePatterns(NamedTuple):
 
 
 def response_patterns(condition: str, *, speed_rpm: float = 500.0, seed: int = 0,
-                      n_revolutions: int = 20, model_revolutions: int = 3, frf=None,
+                      n_revolutions: int = 20, model_revolutions: int = MODEL_REVOLUTIONS,
+                      frf=None,
                       reference_spectrum=None, recovery_kwargs=None,
                       samples_per_rev: int = DEFAULT_SAMPLES_PER_REV) -> ResponsePatterns:
     """Model, measured (synthetic bench) and recovered one-cycle patterns of one condition.
@@ -665,7 +678,8 @@ def response_patterns(condition: str, *, speed_rpm: float = 500.0, seed: int = 0
     n_revolutions : int
         Revolutions recorded by the bench (the recovery averages the case over them).
     model_revolutions : int
-        Revolutions simulated with the paper model from rest (the last is kept).
+        Revolutions simulated with the paper model from rest (the last is kept; default
+        :data:`MODEL_REVOLUTIONS`, settled to < 0.5 % cycle-to-cycle).
     frf : MemberToCaseFRF, optional
         Member-to-case FRF (``estimate_member_to_case_frf``); with it the recovered pattern
         (c) is computed from the run's case acceleration.
@@ -718,7 +732,9 @@ def response_patterns(condition: str, *, speed_rpm: float = 500.0, seed: int = 0
 
 def _harmonic_rms(spectrum: AmplitudeSpectrum, band_hz) -> float:
     f, a = np.asarray(spectrum.freqs_hz), np.asarray(spectrum.amplitude)
-    m = (f >= band_hz[0]) & (f <= band_hz[1])
+    # edges may fall exactly on a revolution harmonic (1000 Hz = 120 x 8.33 Hz at 500 rpm):
+    # lines within 1e-9 relative of an edge count as inside, whatever the float rounding
+    m = (f >= band_hz[0] * (1 - 1e-9)) & (f <= band_hz[1] * (1 + 1e-9))
     return float(np.sqrt(0.5 * np.sum(a[m] ** 2)))
 
 
