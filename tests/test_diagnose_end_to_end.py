@@ -40,6 +40,7 @@ def friction_case(paper1, tmp_path_factory):
     return res, noise, out
 
 
+@pytest.mark.slow  # ~220 s on 2 cores (adaptive settling, 13 cycles per fit): make validate
 def test_friction_hidden_below_single_cycle_noise_is_named_on_y3(friction_case):
     res, noise, _ = friction_case
     assert res.verdict == "missing_physics"
@@ -53,6 +54,7 @@ def test_friction_hidden_below_single_cycle_noise_is_named_on_y3(friction_case):
     assert best.p_value < 0.01 and best.bic_delta < 0
 
 
+@pytest.mark.slow  # ~220 s on 2 cores (adaptive settling, 13 cycles per fit): make validate
 def test_report_and_files_are_written(friction_case):
     res, _, out = friction_case
     doc = json.loads((out / "report.json").read_text())
@@ -65,12 +67,6 @@ def test_report_and_files_are_written(friction_case):
         assert (out / name).stat().st_size > 1000
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "known defect (issue 5, stage 2): with Table 1's rod backlash g2 = 60 um the paper "
-    "model settles slowly (cycle-to-cycle change 4 % at first, 0.5 % after 9 cycles), so "
-    "a null recording made from the model itself differs from the 2-warm-up-cycle "
-    "prediction and a 150 Hz band is located (false alarm); strict, so a fix turns this "
-    "red until the marker is removed"))
 def test_null_recording_is_no_significant_mismatch(paper1):
     # the recording is the model + white noise (30 m/s^2): nothing to find at alpha = 0.01
     rec = simulated_recording(paper1, channel_dof="y3", n_cycles=24, cycle_frequency_hz=F_CYCLE,

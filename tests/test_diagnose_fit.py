@@ -40,11 +40,6 @@ def _fit_backlash(model, truth, seed, noise=60.0, n_cycles=24):
     return fit_candidate("backlash", place, params, model, pred, prepare_fit_data(al), seed=seed)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "known defect (issue 5, stage 2): the fitted backlash is 70.9 um against the true "
-    "76.5 um, 5 sigma off - either the cycle-sandwich uncertainty is too small or the "
-    "recording's resampling leaves a bias; strict, so a fix turns this red until the "
-    "marker is removed"))
 def test_fit_recovers_a_larger_backlash_within_its_uncertainty(paper1):
     # truth: g1 three times the model's (the paper's "a larger backlash explains the
     # shocks"); noise 60 m/s^2 RMS per sample, ~1.5x the effect's RMS: single-cycle SNR < 1

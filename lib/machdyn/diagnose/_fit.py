@@ -2,18 +2,24 @@
 on held-out cycles.
 
 * **Prediction** (:class:`CyclePredictor`): the model is simulated with the compiled FD
-  kernel for ``n_warm`` warm-up cycles plus one settled cycle (a deterministic model needs
-  no more: paper 1's third cycle agrees with its fourth to 0.2 %), the compared history (a coordinate's
+  kernel for ``n_warm`` warm-up cycles plus one settled cycle. The warm-up is adaptive
+  (:meth:`CyclePredictor.settling`): until the cycle-to-cycle change is below a tolerance,
+  at most 40 cycles (paper 1 with Table 1's rod backlash g2 = 60 um changes by 4.3 % after
+  one cycle and 0.47 % after ten: two fixed warm-up cycles left a 1.5 % error and a false
+  alarm on a null recording). The compared history (a coordinate's
   position/velocity/acceleration, an input's reaction force, an element's force) is cut to
   the settled cycle, resampled to the alignment's angle grid, band-limited to its orders and
   shifted by the alignment's angle offset (estimated once, on the base model).
 * **Fit** (:func:`fit_candidate`): the TSA of the *training* cycles (even-numbered recorded
   cycles) is fitted by bounded, scaled least squares (``scipy.optimize.least_squares``,
-  ``trf``, ``x_scale="jac"``; log parameters in ``ln``), after a coarse scan of the
+  ``trf``, ``x_scale="jac"``; log parameters in ``ln``; central-difference Jacobian
+  with a fixed 2 % step, :data:`FD_STEP_Z`), after a coarse scan of the
   hypothesis' main parameter(s) over their bounds (7 values, or a 7 x 7 grid for two) — coarse-to-fine, so a resonance
   frequency or a clearance is not trapped in a local minimum. The time step is fixed per
   candidate (stable at its parameter bounds) and the base model is re-simulated at the
-  same step, so discretisation never counts as improvement.
+  same step, so discretisation never counts as improvement; so is the warm-up
+  (:meth:`CyclePredictor.settled_for`: the base model and the candidate at its start,
+  then at the coarse optimum, then at the fit settle to within 5 % of the noise floor).
 * **Uncertainty**: the linearised sandwich over cycles, ``Cov(z) = A^-1 (cov_r(g_r)/N) A^-1``
   with ``A = J^T J`` and ``g_r = J^T (R_r - mean R)`` the projection of each training cycle's
   deviation — the cycle-to-cycle scatter itself, whatever the correlation within a cycle
@@ -29,6 +35,7 @@ on held-out cycles.
 from __future__ import annotations
 
 import copyreg
+import dataclasses
 import time
 from dataclasses import dataclass, field
 from types import MappingProxyType
@@ -195,9 +202,21 @@ class CyclePredictor:
     samples_per_cycle, max_order, min_order : int
     offset_rad : float
         Alignment offset (``recorded(theta) ~ simulated(theta - offset)``), rad.
-    n_warm : int
-        Warm-up cycles (default 2: paper 1's third cycle agrees with the fourth to 0.2 %; with
-        friction one warm-up cycle leaves the held-out NRMSE 0.01 above its settled value).
+    n_warm : int or None
+        Warm-up cycles; None (default): adaptive, see :meth:`settling`. Paper 1's model
+        with Table 1's rod backlash g2 = 60 um settles slowly: the cycle-to-cycle RMS change
+        of y3's acceleration is 4.3 % of its RMS after the first cycle, 0.47 % after 10,
+        0.03 % after 13, < 0.001 % after 19 (so 2 fixed warm-up cycles left a 1.5 % error).
+    min_warm, max_warm : int
+        Bounds of the adaptive warm-up (default 2 and 40; 40 cycles of paper 1 simulate in
+        ~0.1 s).
+    settle_fraction : float
+        Settling tolerance relative to the TSA noise floor (default 0.05: the unsettled
+        remainder adds < 1 % to the residual's variance even at a few times the last change).
+    settle_rel : float
+        Settling tolerance relative to the cycle's RMS when no noise floor is given
+        (default 1e-3; paper 1 without guide friction keeps a period-3 wobble of 0.02-0.04 %
+        and never meets 1e-4).
     output_samples : int
         Model output samples per cycle.
     """
@@ -208,8 +227,12 @@ class CyclePredictor:
     max_order: int
     min_order: int = 1
     offset_rad: float = 0.0
-    n_warm: int = 2
+    n_warm: int | None = None
     output_samples: int = 2048
+    min_warm: int = 2
+    max_warm: int = 40
+    settle_fraction: float = 0.05
+    settle_rel: float = 1e-3
 
     @property
     def output_rate_hz(self) -> float:
@@ -222,26 +245,17 @@ class CyclePredictor:
         lim = min(lims, key=lambda x: x.dt_max_s)
         return auto_time_step(lim.dt_max_s, self.output_rate_hz, SAFETY), lim
 
-    def run(self, model, *, dt_s=None, stability=None, offset_rad=None) -> CycleSimulation:
-        """Simulate and return the settled cycle (``.channel`` on the angle grid).
+    def _simulate(self, model, n_cycles, dt_s, stability):
+        return simulate(model, n_cycles / self.cycle_frequency_hz + 24.0 / self.output_rate_hz,
+                        dt_s=dt_s, output_rate_hz=self.output_rate_hz, stability=stability)
 
-        Parameters
-        ----------
-        model : Model
-        dt_s : float, optional
-            Integration step (default: automatic).
-        stability : StabilityLimit, optional
-        offset_rad : float, optional
-            Override of :attr:`offset_rad` (0 for the un-aligned base cycle).
-        """
+    def _cycle(self, res, k, off):
+        """Cycle ``k`` of a run on the angle grid (band-limited, offset applied)."""
         period = 1.0 / self.cycle_frequency_hz
         n = self.output_samples
-        res = simulate(model, (self.n_warm + 1) * period + 24.0 / self.output_rate_hz,
-                       dt_s=dt_s, output_rate_hz=self.output_rate_hz, stability=stability)
         t0 = float(res.time_s[0])
-        start = int(np.ceil((self.n_warm * period - t0) * self.output_rate_hz - 1e-9))
-        shift = t0 + start / self.output_rate_hz - self.n_warm * period
-        off = self.offset_rad if offset_rad is None else offset_rad
+        start = int(np.ceil((k * period - t0) * self.output_rate_hz - 1e-9))
+        shift = t0 + start / self.output_rate_hz - k * period
         sim = CycleSimulation(res, start, n, shift, self.samples_per_cycle, off,
                               self.max_order, self.cycle_frequency_hz)
         seg = np.asarray(self.target.extract(res), float)[start:start + n]
@@ -254,6 +268,77 @@ class CyclePredictor:
         cyc = _shift_cycles(cyc, 2 * np.pi * shift * self.cycle_frequency_hz + off)[0]
         sim.channel = band_limit(cyc, self.max_order)
         return sim
+
+    def settling(self, model, *, dt_s=None, stability=None, noise_floor=None):
+        """Warm-up cycles the model needs to reach its stationary cycle, and the run.
+
+        Simulates 9 cycles (``max_warm + 1`` if the model has not settled by then) and
+        returns the first ``k >= min_warm`` whose
+        compared channel (analysis orders) differs from cycle ``k - 1`` by an RMS below the
+        tolerance: ``settle_fraction x noise_floor`` (the TSA noise floor, channel unit) when
+        given, else ``settle_rel x`` the cycle's RMS; ``max_warm`` if never (a model that
+        does not settle is compared on its ``max_warm``-th cycle).
+
+        Returns
+        -------
+        (int, CycleSimulation)
+            Warm-up cycles, and the settled cycle of the run.
+        """
+        off = self.offset_rad
+        # a short run first (most models settle in a few cycles), the full one if needed
+        for n_sim in sorted({min(self.max_warm, max(self.min_warm, 8)), self.max_warm}):
+            res = self._simulate(model, n_sim + 1, dt_s, stability)
+            prev = self._cycle(res, self.min_warm - 1, off)
+            for k in range(self.min_warm, n_sim + 1):
+                cur = self._cycle(res, k, off)
+                x = band_limit(cur.channel, self.max_order, self.min_order)
+                dx = x - band_limit(prev.channel, self.max_order, self.min_order)
+                tol = (self.settle_fraction * noise_floor if noise_floor
+                       else self.settle_rel * np.sqrt(np.mean(x ** 2)))
+                if np.sqrt(np.mean(dx ** 2)) <= tol:
+                    return k, cur
+                prev = cur
+        return self.max_warm, cur
+
+    def settled_for(self, models, *, dt_s=None, stability=None, noise_floor=None):
+        """This predictor with ``n_warm`` fixed to the largest warm-up of ``models``.
+
+        A fit uses a fixed count (an adaptive count per evaluation would make the
+        residual jump as the parameters move); the models are the base model and the
+        candidate at its initial value and bound corners. Models that fail to simulate
+        are skipped.
+        """
+        ks = [self.min_warm]
+        for m in models:
+            try:
+                ks.append(self.settling(m, dt_s=dt_s, stability=stability,
+                                        noise_floor=noise_floor)[0])
+            except (MachdynInputError, ValueError, FloatingPointError):
+                continue
+        return dataclasses.replace(self, n_warm=int(max(ks)))
+
+    def run(self, model, *, dt_s=None, stability=None, offset_rad=None) -> CycleSimulation:
+        """Simulate and return the settled cycle (``.channel`` on the angle grid).
+
+        With ``n_warm=None`` the warm-up is adaptive (:meth:`settling`, relative
+        tolerance); otherwise ``n_warm`` warm-up cycles are simulated.
+
+        Parameters
+        ----------
+        model : Model
+        dt_s : float, optional
+            Integration step (default: automatic).
+        stability : StabilityLimit, optional
+        offset_rad : float, optional
+            Override of :attr:`offset_rad` (0 for the un-aligned base cycle).
+        """
+        off = self.offset_rad if offset_rad is None else offset_rad
+        if self.n_warm is None:
+            sim = dataclasses.replace(self, offset_rad=off).settling(
+                model, dt_s=dt_s, stability=stability)[1]
+            return sim
+        res = self._simulate(model, self.n_warm + 1, dt_s, stability)
+        return self._cycle(res, self.n_warm, off)
 
 
 @dataclass
@@ -423,6 +508,28 @@ def _stable_bounds(hyp, model, where, params, free, predictor):
     return params, dt, lim
 
 
+#: Finite-difference step of the Jacobian in fitted units (ln for log parameters, i.e. 2 %;
+#: 2 % of the scale for linear ones). The explicit FD kernel quantises contact timing to its
+#: step, so the least-squares cost wiggles on a sub-percent scale (paper 1, cam-roller
+#: clearance near 76 um: +-0.3 in chi^2 over 0.1 um); with scipy's default-sized step the
+#: Gauss-Newton direction follows the wiggle and stalls (one seed stopped at 72.7 um, 4 sigma
+#: from the cost minimum at 77 um). 2 % is ~1.5 sigma of a backlash fitted at single-cycle
+#: SNR < 1: it averages the wiggle and still resolves the statistical curvature.
+FD_STEP_Z = 0.02
+
+
+def _central_jacobian(fun, z, zlo, zhi, step=FD_STEP_Z):
+    """Central-difference Jacobian with an absolute step (one-sided at a bound)."""
+    z = np.asarray(z, float)
+    cols = []
+    for i in range(z.size):
+        hi_z, lo_z = z.copy(), z.copy()
+        hi_z[i] = min(z[i] + step, zhi[i])
+        lo_z[i] = max(z[i] - step, zlo[i])
+        cols.append((fun(hi_z) - fun(lo_z)) / (hi_z[i] - lo_z[i]))
+    return np.column_stack(cols) if cols else np.zeros((0, 0))
+
+
 def _sign_flip_p(d, rng, n_flips=N_SIGN_FLIPS):
     obs = d.mean()
     eps = rng.choice(np.array([-1.0, 1.0]), size=(n_flips, d.size))
@@ -470,6 +577,24 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
     try:
         params, dt, lim = _stable_bounds(hyp, model, where, params, free, predictor)
         fixed = {p.name: p.value for p in params}
+        # a fixed warm-up count per fit stage (an adaptive one per evaluation would make the
+        # residual jump): the coarse scan uses what the base model and the candidate at its
+        # initial value need to settle to 5 % of the noise floor; the refinement adds what
+        # the coarse optimum needs, the final scores what the fitted candidate needs. (Not
+        # the bound corners: an extreme corner - a nearly undamped mode - can need the cap
+        # of 40 cycles and made a diagnosis 5x slower.)
+        settle_models = [model]
+        try:
+            settle_models.append(hyp.apply(model, where, fixed))
+        except (MachdynInputError, ValueError):
+            pass
+        predictor = predictor.settled_for(settle_models, dt_s=dt, stability=lim,
+                                          noise_floor=data.sigma)
+
+        def settle_more(m):
+            k = predictor.settling(m, dt_s=dt, stability=lim, noise_floor=data.sigma)[0]
+            return dataclasses.replace(predictor, n_warm=max(predictor.n_warm, k))
+
         base = predictor.run(model, dt_s=dt, stability=lim).channel
         y_tr = data.band(data.train_tsa)
 
@@ -514,13 +639,20 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
                     if c < best_c:
                         best_z, best_c = z, c
             start = np.clip(best_z, zlo + 1e-9 * (zhi - zlo), zhi - 1e-9 * (zhi - zlo))
-            ls = least_squares(resid, start, bounds=(zlo, zhi), x_scale="jac", diff_step=1e-3,
+            try:
+                predictor = settle_more(hyp.apply(model, where, values(start)))
+            except (MachdynInputError, ValueError, FloatingPointError):
+                pass
+            ls = least_squares(resid, start, bounds=(zlo, zhi), x_scale="jac",
+                               jac=lambda z: _central_jacobian(resid, z, zlo, zhi),
                                method="trf", max_nfev=max_nfev * len(free), xtol=1e-6, ftol=1e-8)
             z_hat, jac = ls.x, ls.jac
         else:
             z_hat, jac = np.zeros(0), np.zeros((y_tr.size, 0))
         vals = values(z_hat)
         out.model = hyp.apply(model, where, vals)
+        predictor = settle_more(out.model)
+        base = predictor.run(model, dt_s=dt, stability=lim).channel
         cand = predictor.run(out.model, dt_s=dt, stability=lim)
         s_c = cand.channel
         # uncertainty: sandwich over training cycles
@@ -568,8 +700,13 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
 
 def simulated_recording(model, *, channel_dof, quantity="acceleration", n_cycles,
                         cycle_frequency_hz, fs_hz=10000.0, noise_sigma=0.0, seed=0,
+                        settle_cycles=None,
                         source="machdyn.diagnose.simulated_recording") -> "Recording":
-    """A **synthetic** recording of a model: one channel + white Gaussian noise (seeded).
+    """A **synthetic** recording of a model in stationary operation: one channel + white
+    Gaussian noise (seeded).
+
+    The start transient is discarded: the recording begins after ``settle_cycles`` whole
+    cycles (cycle angle 0 at its t = 0), as a recording of a running machine does.
 
     Parameters
     ----------
@@ -588,6 +725,12 @@ def simulated_recording(model, *, channel_dof, quantity="acceleration", n_cycles
         Standard deviation of the added noise, SI unit of the channel.
     seed : int
         Seed of the noise (numpy ``default_rng``).
+    settle_cycles : int, optional
+        Cycles simulated and discarded before the recording starts. Default: until the
+        channel's cycle-to-cycle RMS change (cycle orders 1-127) is below 1e-3 of its RMS
+        (at most 60 cycles). Paper 1's model with g2 = 60 um needs 12 (its change is 4.3 %
+        after the first cycle, 0.47 % after 10); without the guide friction it never
+        settles below 2e-4 (a period-3 motion of 0.02-0.04 %), hence 1e-3, not less.
 
     Returns
     -------
@@ -596,14 +739,26 @@ def simulated_recording(model, *, channel_dof, quantity="acceleration", n_cycles
     """
     from machdyn.io import Recording
     what = {"acceleration": "acceleration", "velocity": "velocity", "displacement": "position"}[quantity]
-    res = simulate(model, n_cycles / cycle_frequency_hz, output_rate_hz=fs_hz)
-    # output samples sit at block centres; a cubic spline puts them on k / fs (cycle angle 0
-    # at t = 0) with negligible loss in the band below 0.4 fs
+    if settle_cycles is None:
+        settle_cycles = _settle_count(model, channel_dof, what, cycle_frequency_hz)
+    t_settle = int(settle_cycles) / cycle_frequency_hz
+    res = simulate(model, t_settle + n_cycles / cycle_frequency_hz + 4.0 / fs_hz,
+                   output_rate_hz=fs_hz)
+    # output samples sit at block centres; a cubic spline puts them on t_settle + k / fs
+    # (whole settle cycles: cycle angle 0 at the recording's t = 0) with negligible loss in
+    # the band below 0.4 fs
     from scipy.interpolate import CubicSpline
     n = int(round(n_cycles / cycle_frequency_hz * fs_hz))
-    y = CubicSpline(res.time_s, res.coordinate(channel_dof, what))(np.arange(n) / fs_hz)
+    y = CubicSpline(res.time_s, res.coordinate(channel_dof, what))(t_settle + np.arange(n) / fs_hz)
     y = y + np.random.default_rng(seed).normal(0.0, noise_sigma, y.size)
     return Recording.from_arrays(fs_hz, {"signal": y}, quantities={"signal": quantity},
                                  dofs={"signal": channel_dof}, synthetic=True,
                                  source=f"{source}: model {model.name}, noise {noise_sigma:g}, seed {seed}",
                                  speed_hz=cycle_frequency_hz)
+
+
+def _settle_count(model, dof, what, cycle_frequency_hz, *, rel_tol=1e-3, max_cycles=60):
+    """Cycles after which ``dof``'s ``what`` changes by less than ``rel_tol`` x its RMS."""
+    probe = CyclePredictor(Target("probe", dof, what, ""), cycle_frequency_hz, 256, 127,
+                           1, 0.0, None, 2048, 1, max_cycles, 0.05, rel_tol)
+    return probe.settling(model)[0]
