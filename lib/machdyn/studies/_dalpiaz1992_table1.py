@@ -26,8 +26,9 @@ __all__ = ["PAPER_MODEL_FILE", "ParameterEntry",
            "reduced_parameter_listing", "natural_frequency_ranges",
            "model_with_linkage_reading", "paper_time_step_rule"]
 
-from machdyn.studies._dalpiaz1992_bench import ADJUSTMENTS_FILE, TABLE1_FILE  # noqa: E402  one definition
-PAPER_MODEL_FILE = "params/models/dalpiaz1992_3dof.yaml"
+# one definition of each file path (the bench module owns them)
+from machdyn.studies._dalpiaz1992_bench import (  # noqa: E402
+    ADJUSTMENTS_FILE, TABLE1_FILE, MODEL_FILE as PAPER_MODEL_FILE)
 
 #: Status of a listed value.
 AS_PRINTED = "as printed"
