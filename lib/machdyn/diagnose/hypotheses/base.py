@@ -24,6 +24,7 @@ from machdyn.models.model import PositionTable
 
 __all__ = ["EFFECTS", "Param", "Place", "Hypothesis", "CycleSimulation", "band_limit",
            "template_correlation", "event_concentration", "envelope_correlation",
+           "element_force_envelope", "force_envelope_signature",
            "scale_stiffness", "stiffness_range", "near", "dof_mass", "coordinate_history"]
 
 #: The issue's vocabulary (gear effects come with the gear model).
@@ -222,6 +223,23 @@ def envelope_correlation(residual, weight, max_order: int) -> float:
     if np.std(e) == 0 or np.std(w) == 0:
         return 0.0
     return float(max(np.corrcoef(e, w)[0, 1], 0.0))
+
+
+def element_force_envelope(sim, element_id: str) -> np.ndarray:
+    """|force| of one element over the simulated cycle [N]: the weight of force-driven signatures.
+
+    An effect that lives in an element (Hertz stiffening, a stiffness or damping change)
+    produces a residual whose envelope follows that element's force over the cycle.
+    """
+    return np.abs(sim.cycle(sim.result.force(element_id)))
+
+
+def force_envelope_signature(alignment, sim, element_id: str, extra_weight=None) -> float:
+    """Correlation of the residual envelope with an element's |force| (optionally weighted)."""
+    w = element_force_envelope(sim, element_id)
+    if extra_weight is not None:
+        w = w * extra_weight
+    return envelope_correlation(alignment.residual_tsa, w, alignment.max_order)
 
 
 def near(mask, halfwidth: int) -> np.ndarray:

@@ -28,7 +28,7 @@ import numpy as np
 from machdyn.models.model import Element, PositionTable
 
 from .base import (Hypothesis, Param, Place, coordinate_history, dof_mass,
-                   envelope_correlation, event_concentration, near, stiffness_range)
+                   event_concentration, force_envelope_signature, near, stiffness_range)
 
 __all__ = ["Backlash", "HertzContact", "SqueezeFilm"]
 
@@ -128,8 +128,7 @@ class HertzContact(Hypothesis):
             {"law": "point", "exponent": 1.5, "coefficient": float(params["hertz_coefficient"])}))
 
     def signature(self, alignment, mismatch, model, sim, where):
-        f = np.abs(sim.cycle(sim.result.force(where.element)))
-        return envelope_correlation(alignment.residual_tsa, f, alignment.max_order)
+        return force_envelope_signature(alignment, sim, where.element)
 
 
 class SqueezeFilm(Hypothesis):

@@ -24,7 +24,7 @@ import numpy as np
 from machdyn.models.model import PositionTable
 
 from .base import (Hypothesis, Param, Place, coordinate_history, envelope_correlation,
-                   scale_stiffness)
+                   force_envelope_signature, scale_stiffness)
 
 __all__ = ["StiffnessChange", "DampingChange", "PositionDependentStiffness"]
 
@@ -54,8 +54,7 @@ class StiffnessChange(Hypothesis):
                                                                   float(params["stiffness_factor"])))
 
     def signature(self, alignment, mismatch, model, sim, where):
-        f = np.abs(sim.cycle(sim.result.force(where.element)))
-        return envelope_correlation(alignment.residual_tsa, f, alignment.max_order)
+        return force_envelope_signature(alignment, sim, where.element)
 
 
 class DampingChange(Hypothesis):
@@ -153,7 +152,5 @@ class PositionDependentStiffness(Hypothesis):
         return model.with_params(el.id, stiffness=PositionTable(x, y * fac * shape, where.coordinate))
 
     def signature(self, alignment, mismatch, model, sim, where):
-        f = np.abs(sim.cycle(sim.result.force(where.element)))
         s = sim.cycle(coordinate_history(sim, where.coordinate))
-        return envelope_correlation(alignment.residual_tsa, f * np.abs(s - s.mean()),
-                                    alignment.max_order)
+        return force_envelope_signature(alignment, sim, where.element, np.abs(s - s.mean()))
