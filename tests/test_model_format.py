@@ -163,3 +163,25 @@ def test_recorded_channel_as_prescribed_input(tmp_path):
     np.testing.assert_allclose(vs, v_exact, rtol=1e-4, atol=1e-7)
     bad = text.replace("channel: lift", "channel: lfit")
     assert "no channel 'lfit'" in _err(tmp_path, bad)
+
+
+def test_with_input_and_with_coupling_edits_change_the_kinematics():
+    from machdyn.models.laws import HarmonicLaw
+    m = load_model(DEMO)
+    # a 3 mm, 8 Hz harmonic instead of 5 mm: the prescribed coordinate follows the new law
+    # (it is kinematic; the output is the decimated history, whose filter leaves < 0.1 % of
+    # the amplitude away from the record's start)
+    law = HarmonicLaw(3e-3, 8.0)
+    r = simulate(m.with_input("x0", law), 0.05, output_rate_hz=4000.0)
+    np.testing.assert_allclose(r.coordinate("x0", "position")[20:-20],
+                               law.evaluate(r.time_s)[0][20:-20], atol=3e-6)
+    assert m.inputs[0].law is not law                      # the original is untouched
+    # a constant ratio T = 2: y2 = offset + T (x1 - reference) exactly
+    c = m.with_coupling("y2", ratio_x=np.array([-1.0, 1.0]), ratio=np.array([2.0, 2.0]))
+    r = simulate(c, 0.05, output_rate_hz=4000.0)
+    np.testing.assert_allclose(r.coordinate("y2", "position")[20:-20],
+                               2.0 * r.coordinate("x1", "position")[20:-20], atol=1e-8)
+    with pytest.raises(MachdynInputError, match="no input 'x9'"):
+        m.with_input("x9", law)
+    with pytest.raises(MachdynInputError, match="unknown coupling field"):
+        m.with_coupling("y2", gain=2.0)

@@ -233,6 +233,51 @@ class Model:
         new.validate()
         return new
 
+    def with_input(self, input_id: str, law) -> "Model":
+        """A new model whose prescribed input ``input_id`` follows ``law``.
+
+        Parameters
+        ----------
+        input_id : str
+            Id of an existing input.
+        law : machdyn.models.laws.Law
+            Position law of time (SI: m or rad over s).
+        """
+        ids = [i.id for i in self.inputs]
+        if input_id not in ids:
+            raise MachdynInputError(f"model '{self.name}' has no input '{input_id}'",
+                                    field="inputs", fix=f"use one of: {', '.join(ids) or 'none'}")
+        new = dataclasses.replace(self, inputs=tuple(
+            dataclasses.replace(i, law=law) if i.id == input_id else i for i in self.inputs))
+        new.validate()
+        return new
+
+    def with_coupling(self, coupling_id: str, **changes) -> "Model":
+        """A new model with fields of the coupled coordinate ``coupling_id`` changed.
+
+        Parameters
+        ----------
+        coupling_id : str
+            Id of an existing coupling.
+        **changes
+            New values of :class:`Coupling` fields (``ratio_x``, ``ratio`` (1), ``offset``,
+            ``reference`` (SI of the coordinates)).
+        """
+        ids = [c.id for c in self.couplings]
+        if coupling_id not in ids:
+            raise MachdynInputError(f"model '{self.name}' has no coupling '{coupling_id}'",
+                                    field="couplings", fix=f"use one of: {', '.join(ids) or 'none'}")
+        allowed = {"ratio_x", "ratio", "offset", "reference"}
+        bad = set(changes) - allowed
+        if bad:
+            raise MachdynInputError(f"unknown coupling field(s) {sorted(bad)}", field=coupling_id,
+                                    fix=f"use {', '.join(sorted(allowed))}")
+        new = dataclasses.replace(self, couplings=tuple(
+            dataclasses.replace(c, **changes) if c.id == coupling_id else c
+            for c in self.couplings))
+        new.validate()
+        return new
+
     def with_params(self, target_id: str, **changes) -> "Model":
         """A new model with parameters of one element or dof changed (SI values).
 

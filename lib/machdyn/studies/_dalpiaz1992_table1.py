@@ -10,7 +10,6 @@ reading is docs/reconstruction-dalpiaz1992.md; this module only computes and lis
 """
 from __future__ import annotations
 
-import dataclasses
 from typing import NamedTuple
 
 import numpy as np
@@ -281,9 +280,7 @@ def model_with_linkage_reading(model, *, T_max: float, k3_top_n_m: float,
     from machdyn.kinematics import dalpiaz1992_linkage_table
     tab = dalpiaz1992_linkage_table(n_nodes, T_max=T_max, k_bottom_n_m=k3_bottom_n_m,
                                     k_top_n_m=k3_top_n_m)
-    couplings = tuple(dataclasses.replace(c, ratio_x=tab["x2"], ratio=tab["T"])
-                      if c.id == "y2" else c for c in model.couplings)
-    new = dataclasses.replace(model, couplings=couplings)
+    new = model.with_coupling("y2", ratio_x=tab["x2"], ratio=tab["T"])
     new = new.with_params("rod", stiffness=PositionTable(tab["x2"], tab["k3"], "x2"))
     new = new.with_params("guide_friction",
                           normal_ratio=PositionTable(tab["x2"], tab["tan_rod_angle"], "x2"))
