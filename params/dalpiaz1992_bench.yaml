@@ -41,10 +41,10 @@ values:
     symbol: "zeta_c1"
     source: "reconstructed - 2-4 % is typical of a bolted cast machine case; with mode 2 it gives the broad 130-220 Hz band of Fig. 3"
   case1_modal_mass:
-    value: 257
+    value: 207
     unit: kg
     symbol: "m_c1"
-    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 40 kg (accelerance peak 1/(2 zeta m) = 0.36 (m/s^2)/N, sized for ~13 N rms of lever-pin force in 130-220 Hz) multiplied by 1/0.1555 = 6.43 (see case_level_calibration); a case mode of a subassembly bolted into the machine frame carries a large share of the frame mass"
+    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 40 kg (accelerance peak 1/(2 zeta m) = 0.36 (m/s^2)/N, sized for ~13 N rms of lever-pin force in 130-220 Hz) multiplied by 1/0.1936 = 5.17 (see case_level_calibration); a case mode of a subassembly bolted into the machine frame carries a large share of the frame mass"
   case1_force_lever_pin:
     value: 1.0
     unit: "1"
@@ -68,10 +68,10 @@ values:
     symbol: "zeta_c2"
     source: "reconstructed - typical 2-4 % of a bolted cast case"
   case2_modal_mass:
-    value: 354
+    value: 284
     unit: kg
     symbol: "m_c2"
-    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 55 kg (a more global case mode than mode 1) x 6.43"
+    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 55 kg (a more global case mode than mode 1) x 5.17"
   case2_force_lever_pin:
     value: 0.6
     unit: "1"
@@ -95,10 +95,10 @@ values:
     symbol: "zeta_c3"
     source: "reconstructed - typical 2-4 %"
   case3_modal_mass:
-    value: 161
+    value: 129
     unit: kg
     symbol: "m_c3"
-    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 25 kg (a local panel mode, lighter than modes 1-2) x 6.43"
+    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 25 kg (a local panel mode, lighter than modes 1-2) x 5.17"
   case3_force_lever_pin:
     value: 0.5
     unit: "1"
@@ -122,10 +122,10 @@ values:
     symbol: "zeta_c4"
     source: "reconstructed - lightly damped local mode"
   case4_modal_mass:
-    value: 77
+    value: 62
     unit: kg
     symbol: "m_c4"
-    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 12 kg (local mode, the lightest) x 6.43"
+    source: "reconstructed - CALIBRATED (see case_level_calibration): first guess 12 kg (local mode, the lightest) x 5.17"
   case4_force_lever_pin:
     value: 0.4
     unit: "1"
@@ -140,10 +140,31 @@ values:
     source: "reconstructed - local mode shape at the accelerometer"
   # ------------------------------------------------------------------ level calibration
   case_level_calibration:
-    value: 0.1555
+    value: 0.1936
     unit: "1"
-    source: "reconstructed - ONE-TIME CALIBRATION of the absolute case level against ONE paper number: the amplitude factor by which every case{r}_modal_mass above was divided (first-guess masses x 6.43) so that the SOUND condition of the bench (truth mechanism, 500 rpm, 20 revolutions, 18 averages) gives the paper's Fig. 3 band mean 0.05 (m/s^2)^2/Hz over 130-220 Hz (Sect. 2.2). Measured before: 18.61 (m/s^2)^2/Hz (mean of seeds 0-3; 17.8-19.0), i.e. power factor 0.05/18.61 = 0.00269, amplitude factor 0.0518. Only the absolute level is fitted; the increased/sound ratio stays a prediction. RE-APPLIED (same procedure) after the truth mechanism changed (jerk-continuous 4-5-6-7 cam law, squeeze-film-locked rod bearings): sound band mean then 0.00555 (m/s^2)^2/Hz (seeds 0-3; 0.0052-0.0062) with the x 19.3 masses, amplitude factor sqrt(0.05/0.00555) = 3.00 more: 0.0518 x 3.00 = 0.1555"
+    source: "reconstructed - ONE-TIME CALIBRATION of the absolute case level against ONE paper number: the amplitude factor by which every case{r}_modal_mass above was divided (first-guess masses x 6.43) so that the SOUND condition of the bench (truth mechanism, 500 rpm, 20 revolutions, 18 averages) gives the paper's Fig. 3 band mean 0.05 (m/s^2)^2/Hz over 130-220 Hz (Sect. 2.2). Measured before: 18.61 (m/s^2)^2/Hz (mean of seeds 0-3; 17.8-19.0), i.e. power factor 0.05/18.61 = 0.00269, amplitude factor 0.0518. Only the absolute level is fitted; the increased/sound ratio stays a prediction. RE-APPLIED (same procedure) after the truth mechanism changed (jerk-continuous 4-5-6-7 cam law, squeeze-film-locked rod bearings): sound band mean then 0.00555 (m/s^2)^2/Hz (seeds 0-3; 0.0052-0.0062) with the x 19.3 masses, amplitude factor sqrt(0.05/0.00555) = 3.00 more: 0.0518 x 3.00 = 0.1555. RE-APPLIED a third time (same procedure) after the truth cam-profile deviation went from 2 um to the paper model's 1 um rms (params/models/dalpiaz1992_truth.yaml, deviation_rms: the 2 um made the sound roller chatter across its 30 um backlash): recorded sound band mean 0.0323 (m/s^2)^2/Hz (seeds 0-3; 0.0313-0.0334) with the x 6.43 masses, amplitude factor sqrt(0.05/0.0323) = 1.245: 0.1555 x 1.245 = 0.1936 (first-guess masses x 5.17: 207 / 284 / 129 / 62 kg)"
     description: "informational: already applied to case1..case4 modal masses (machdyn.studies, lib/machdyn/studies/_dalpiaz1992_bench.py)"
+  # ------------------------------------------------------------------ run-to-run variability
+  # Used only when a run asks for it (machdyn.studies.run_bench(variability=True), the
+  # Sect. 2.2 comparison across test runs); Fig. 3 keeps the frozen bench (only g1 changes).
+  # Each (seed, condition) is its own test run: the backlash change needs the subassembly
+  # taken apart and reassembled (new rollers), so run conditions differ between them.
+  run_speed_sd:
+    value: 0.005
+    unit: "1"
+    source: "reconstructed - relative standard deviation of the actual cam speed between test runs: the machine's main drive is an induction motor whose speed is not regulated better than its slip (rated slip of a 4-pole motor 3-5 %; IEC 60034-1 tolerance +-20 % of rated slip; mains voltage and load differ between runs), i.e. about +-0.5 % of the nominal 500 rpm (Sect. 2.1 gives only the nominal speed)"
+  run_oil_viscosity_log_sd:
+    value: 0.18
+    unit: "1"
+    source: "reconstructed - standard deviation of ln(eta') of the cam-roller squeeze film (Eq. (1), eta' = 30 mPa s of Table 1) between runs: oil temperature sd 5 K (warm-up state, ambient) times the viscosity-temperature slope of an ISO VG 32 oil near 40 C, ln(32/15.5)/20 K = 0.036 per K (VG 32 at 40 and 60 C, viscosity index ~100)"
+  run_case_damping_log_sd:
+    value: 0.15
+    unit: "1"
+    source: "reconstructed - standard deviation of ln(zeta) of the case modes between runs: the subassembly is re-bolted between the conditions and the damping of bolted joints depends on preload and contact state; 15 % is a modest spread for a reassembled joint (frequencies kept: the stiffness of a bolted case hardly depends on the preload)"
+  run_case_sensitivity_sd:
+    value: 0.02
+    unit: "1"
+    source: "reconstructed - relative standard deviation of the case-accelerometer gain between runs (sensor removed and remounted, field calibration): stud-mount repeatability below 1 kHz and back-to-back calibration uncertainty (ISO 16063-21) are 1-2 %"
   # ------------------------------------------------------------------ case accelerometer chain
   case_acc_sensor_resonance:
     value: 25

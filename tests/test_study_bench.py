@@ -14,7 +14,8 @@ from machdyn.errors import MachdynInputError
 from machdyn.io import load_recording
 from machdyn.models import natural_frequencies_over_stroke, simulate
 from machdyn.signal import band_mean_psd, psd_welch, tach_edge_times
-from machdyn.studies import paper_model, run_bench, truth_model
+from machdyn.studies import (RunVariability, bench_case_structure, draw_run_variability,
+                             fig3_comparison, paper_model, run_bench, truth_model)
 
 FS_REC = 12800.0
 D = 8          # 102.4 kHz simulation / 12.8 kHz recording
@@ -61,7 +62,8 @@ def test_conditions_set_table1_backlash_and_share_the_bench():
     assert all(np.array_equal(p, q) for p, q in zip(xs, xb))   # same profile deviations
     other = truth_model("sound", seed=5).inputs[0].law.evaluate(t)
     assert np.max(np.abs(other[2] - xs[2])) > 10.0                # another seed: other profile [m/s^2]
-    # the truth's profile is not the model's (independent stream, larger RMS)
+    # the truth's profile is not the model's (independent stream, same 1 um RMS: the
+    # difference of two independent 0.85 um rms x0 deviations has ~1.2 um rms)
     xm = paper_model("sound", seed=4).inputs[0].law.evaluate(t)
     assert np.std(xs[0] - xm[0]) > 1e-7
 
@@ -227,3 +229,161 @@ def test_resolved_rod_squeeze_film_cushions_like_the_locked_joint():
     locked_rms = _fn1_ring_rms(base.with_params("rod", clearance_total=2e-6))
     assert film_rms < 0.5 * open_rms and locked_rms < 0.5 * open_rms
     assert 0.5 < film_rms / locked_rms < 2.0
+
+
+# ---------------------------------------------------------------- Fig. 3 physics
+def _reversal_closure_speeds(model, n_rev=3):
+    """|x0' - x1'| [m/s] at the hardest cam-roller gap closure near each inertia reversal
+    (35-50 ms and 85-100 ms of the last of ``n_rev`` simulated revolutions)."""
+    fs = 102400.0
+    n = int(round(n_rev * 0.12 * fs))
+    res = simulate(model, (n + 2) / fs, output_rate_hz=fs)
+    t, state = res.time_s[:n], res.state("cam_roller")[:n]
+    v = res.coordinate("x0", "velocity")[:n] - res.coordinate("x1", "velocity")[:n]
+    k = np.flatnonzero((state[1:] != 0) & (state[:-1] == 0)) + 1    # open -> closed
+    k = k[t[k] >= (n_rev - 1) * 0.12]
+    phase = t[k] - (n_rev - 1) * 0.12
+    return [float(np.max(np.abs(v[k][(phase > lo) & (phase < hi)])))
+            for lo, hi in ((0.035, 0.050), (0.085, 0.100))]
+
+
+def test_reversal_impacts_close_the_gap_as_free_flight_predicts():
+    # Fig. 3 physics (docs/dalpiaz1992-reproduction.md §2). At an inertia reversal (40 and
+    # 90 ms, the middle of the 4-5-6-7 rise and return) the cam's acceleration passes
+    # through zero with jerk J = 52.5 h / T^3 (h = 80 mm on x0, T = 40 ms at 500 rpm:
+    # 65.6 km/s^3). The unloaded roller flies freely while the rib accelerates as J t, so
+    # the relative displacement is J t^3 / 6 and the reduced gap g = g1' i closes at
+    # v = J t^2 / 2 = 0.5 6^(2/3) g^(2/3) J^(1/3): 0.0577 m/s (30 um), 0.149 m/s (125 um),
+    # ratio (125/30)^(2/3) = 2.59 (a constant-acceleration flight, v = sqrt(2 a g), would
+    # give 2.04). Measured without profile deviation (the law alone): 0.069 / 0.064 and
+    # 0.179 / 0.176 m/s, ratios 2.59 / 2.76, 11-20 % above the rigid values (the elastic
+    # unloading of the mechanism adds to the relative velocity). Bounds: ratio within
+    # 10 % of 2.59 (excludes 2.04 and a squeeze film that cushions the small gap much
+    # more), absolute 1.0-1.35 x the rigid value. So the impact energy, ~ v^2, grows ~x7.
+    i, h, T = 0.85, 0.080, 0.040
+    J = 52.5 * h / T ** 3
+    rigid = {c: 0.5 * 6 ** (2 / 3) * (g * i) ** (2 / 3) * J ** (1 / 3)
+             for c, g in (("sound", 30e-6), ("increased", 125e-6))}
+    v = {c: _reversal_closure_speeds(truth_model(c, seed=0, deviation_rms_m=0.0))
+         for c in ("sound", "increased")}
+    for a, b in zip(v["sound"], v["increased"]):
+        assert b / a == pytest.approx((125 / 30) ** (2 / 3), rel=0.10)
+    for c in v:
+        assert all(1.0 < x / rigid[c] < 1.35 for x in v[c]), (c, v[c], rigid[c])
+
+
+def test_oil_viscosity_factor_scales_the_squeeze_film_and_cushions_the_impact():
+    # Eq. (1): c1' = 12 pi eta' b' (d'/4h')^1.5 is proportional to eta'; the factor must
+    # act on eta' only. Physics: the film's time constant m1 / c1 (0.69 kg / ~180 N s/m at
+    # mid-gap = 4 ms) is longer than the free flight across the sound gap ((6 g / J)^(1/3)
+    # = 1.3 ms), so 4 x eta' must slow the sound closure a lot (measured 0.46 / 0.41 x)
+    # and 0.25 x eta' speed it up (1.15 x): bounds < 0.6 and > 1.05.
+    base = truth_model("sound", seed=0, deviation_rms_m=0.0)
+    film = base.element("cam_roller").params["squeeze_film"]
+    thick = truth_model("sound", seed=0, deviation_rms_m=0.0, oil_viscosity_factor=4.0)
+    film4 = thick.element("cam_roller").params["squeeze_film"]
+    assert film4["viscosity"] == pytest.approx(4.0 * film["viscosity"], rel=1e-12)
+    assert {k: film4[k] for k in film if k != "viscosity"} == {k: film[k] for k in film
+                                                              if k != "viscosity"}
+    v1 = _reversal_closure_speeds(base)
+    v4 = _reversal_closure_speeds(thick)
+    v025 = _reversal_closure_speeds(truth_model("sound", seed=0, deviation_rms_m=0.0,
+                                                oil_viscosity_factor=0.25))
+    assert all(b < 0.6 * a for a, b in zip(v1, v4))
+    assert all(b > 1.05 * a for a, b in zip(v1, v025))
+    with pytest.raises(MachdynInputError) as exc:
+        truth_model("sound", oil_viscosity_factor=0.0)
+    assert exc.value.field == "oil_viscosity_factor"
+
+
+def _closure_energy_per_rev(model, n_rev=4, settle=2):
+    """Sum of (x0' - x1')^2 over the cam-roller gap closures per revolution [(m/s)^2]:
+    (at the two inertia reversals, elsewhere)."""
+    fs = 102400.0
+    n = int(round((settle + n_rev) * 0.12 * fs))
+    res = simulate(model, (n + 2) / fs, output_rate_hz=fs)
+    t, state = res.time_s[:n], res.state("cam_roller")[:n]
+    v = res.coordinate("x0", "velocity")[:n] - res.coordinate("x1", "velocity")[:n]
+    k = np.flatnonzero((state[1:] != 0) & (state[:-1] == 0)) + 1
+    k = k[t[k] >= settle * 0.12]
+    phase = (t[k] - settle * 0.12) % 0.12
+    rev = ((phase > 0.035) & (phase < 0.050)) | ((phase > 0.085) & (phase < 0.100))
+    return np.sum(v[k][rev] ** 2) / n_rev, np.sum(v[k][~rev] ** 2) / n_rev
+
+
+def test_truth_waviness_does_not_make_the_sound_roller_chatter():
+    # Why the truth's cam deviation is the model's 1 um (params/models/dalpiaz1992_truth.yaml,
+    # docs/dalpiaz1992-reproduction.md §2.1): nothing preloads the roller against a rib flank
+    # in the dwells and near the reversals, so waviness can throw it across its backlash.
+    # Measured, sound: closure energy away from the two reversal impacts / at them = 1.2
+    # with 1 um, 4.9 with 2 um (the chatter that cut the Fig. 3 ratio to 3.24), 0.3 with no
+    # deviation (seeds 0-2, 4 revolutions); per seed over 2 revolutions 1.0-1.35 (1 um) and
+    # 3.1-10 (2 um), seeds 0-3. Bounds on seeds 0-1, 2 revolutions: < 2 for the truth's
+    # deviation, > 3 at 2 um (so the test fails if the waviness is raised back).
+    def ratio(dev):
+        e = np.array([_closure_energy_per_rev(truth_model("sound", seed=s, deviation_rms_m=dev),
+                                              n_rev=2) for s in range(2)]).mean(axis=0)
+        return e[1] / e[0]
+    assert ratio(None) < 2.0
+    assert ratio(2e-6) > 3.0
+
+
+@pytest.mark.slow
+def test_fig3_ratio_inside_the_paper_tolerance_over_ten_seeds():
+    # Fig. 3 / Sect. 2.2: band mean 130-220 Hz rises 0.05 -> 0.27, x5.4; tolerance +-30 %
+    # (3.78-7.02). Measured 5.50 +- 0.45 (4.91-6.13) with the truth's 1 um deviation; 3.24
+    # with 2 um (sound-roller chatter). ~30 s.
+    cmp = fig3_comparison(range(10))
+    assert 3.78 <= float(np.mean(cmp.ratio)) <= 7.02
+
+
+# ---------------------------------------------------------------- run-to-run variability
+def test_run_variability_draws_follow_the_bench_table():
+    # 400 draws: the sample sd of 400 normal values scatters by 1/sqrt(2 x 399) = 3.5 %,
+    # bound 12 % (3.4 sigma); the mean scatters by sd/20, bound sd/5 (4 sigma)
+    p = load_bench_params()
+    draws = [draw_run_variability(s, "sound", p) for s in range(400)]
+    for field, key, to_z in (("speed_factor", "run_speed_sd", lambda x: x - 1.0),
+                             ("oil_viscosity_factor", "run_oil_viscosity_log_sd", np.log),
+                             ("case_damping_factor", "run_case_damping_log_sd", np.log),
+                             ("case_sensitivity_factor", "run_case_sensitivity_sd",
+                              lambda x: x - 1.0)):
+        z = to_z(np.array([getattr(d, field) for d in draws]))
+        assert np.std(z, ddof=1) == pytest.approx(p[key], rel=0.12), field
+        assert abs(np.mean(z)) < p[key] / 5, field
+    assert draw_run_variability(3, "sound") == draw_run_variability(3, "sound")
+    assert draw_run_variability(3, "sound") != draw_run_variability(3, "increased")
+    with pytest.raises(MachdynInputError) as exc:
+        RunVariability(speed_factor=0.0)
+    assert exc.value.field == "speed_factor" and "Fix:" in str(exc.value)
+
+
+def test_run_variability_acts_where_it_should(sound3):
+    # sensor gain: the case motion is unchanged and the recording scales by the gain; the
+    # noise is added after the sensor (not scaled), so rec(1.1) - 1.1 rec(1) is only
+    # -0.1 x noise + two quantisations: sqrt((0.1 x 0.0224)^2 + 2.21 x 0.0043^2) = 0.007
+    # m/s^2; bound 0.012 (a gain error of 1 % would leave 0.02 of a ~2 m/s^2 signal)
+    g = run_bench("sound", n_revolutions=3, seed=3,
+                  variability=RunVariability(case_sensitivity_factor=1.1))
+    np.testing.assert_array_equal(g.true_case_acc, sound3.true_case_acc)
+    assert np.std(g.recording["case_acc"] - 1.1 * sound3.recording["case_acc"]) < 0.012
+    # speed: the cam turns 3 % faster, tach edges 60/515 s apart (within a sample); the
+    # recording keeps the nominal speed, the run the actual one
+    f = run_bench("sound", n_revolutions=4, seed=3, variability=RunVariability(speed_factor=1.03))
+    edges = tach_edge_times(f.recording["tach"], FS_REC)
+    np.testing.assert_allclose(np.diff(edges), 60.0 / 515.0, atol=1.0 / FS_REC)
+    assert f.speed_rpm == pytest.approx(515.0) and f.recording.speed_hz == pytest.approx(500 / 60)
+    assert "run-to-run variability" in f.recording.meta["notes"]
+    # case damping: every ratio scaled, frequencies and masses kept (the 130-220 Hz modes
+    # that the diagnosis suite and Figs 7-8 / 10 rely on do not move)
+    nom, damp = bench_case_structure(), bench_case_structure(damping_factor=1.3)
+    np.testing.assert_allclose(damp.damping_ratios, 1.3 * nom.damping_ratios, rtol=1e-12)
+    np.testing.assert_array_equal(damp.frequencies_hz, nom.frequencies_hz)
+    np.testing.assert_array_equal(damp.modal_masses_kg, nom.modal_masses_kg)
+    # default = frozen bench: variability=False is bit-identical to the nominal run
+    again = run_bench("sound", n_revolutions=3, seed=3, variability=False)
+    np.testing.assert_array_equal(again.recording["case_acc"], sound3.recording["case_acc"])
+    assert again.info["variability"] == RunVariability()
+    with pytest.raises(MachdynInputError) as exc:
+        run_bench("sound", n_revolutions=1, variability="yes")
+    assert exc.value.field == "variability"

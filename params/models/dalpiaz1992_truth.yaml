@@ -16,10 +16,11 @@ notes: >-
   spring_damper y3 -> tool, c = q k with the model's q): m3 -> m3 - tool_mass. This
   gives the measured second resonance at 275-290 Hz (Sect. 3.2, Figs 7(b), 8(b)) while
   the total translating mass, hence fn1 ~ 140 Hz, is kept. (2) the truth cam profile
-  carries larger machining deviations than the model's (deviation_rms 1 um in
-  dalpiaz1992_model_adjustments.yaml), drawn from an independent seed stream, for the
-  "superimposed high frequency vibrations of quite large amplitude" of Figs 5(b), 6(b)
-  spreading over 1-4 kHz (Sect. 3.2). (3) a stiff local mode of the member tip (new dof
+  carries its own machining deviations, of the model's size (deviation_rms 1 um in
+  dalpiaz1992_model_adjustments.yaml) but drawn from an independent seed stream: the
+  paper's model reproduces the measured high-frequency vibrations with such 'small random
+  deviations' (Sect. 3.2); a larger waviness makes the roller chatter across the sound
+  backlash (see deviation_rms). (3) a stiff local mode of the member tip (new dof
   'member_tip', element 'tip_mount') inside 1-4 kHz, where the output-member
   accelerometer sits, so the measured member acceleration has 1-4 kHz content of its
   own, as in the measured spectra. (4) the two lubricated connecting-rod journal bearings
@@ -80,14 +81,27 @@ values:
       q = 5.8e-5 s would give 44 %, overdamped, which is why the paper's model does not
       show such a mode)
   deviation_rms:
-    value: 2.0
+    value: 1.0
     unit: um
     symbol: "sigma_dev"
     source: >-
       reconstructed - RMS of the random machining deviation of the real cam surface
-      (coordinate z0); twice the model's 1 um (dalpiaz1992_model_adjustments.yaml)
-      because the measured patterns show high-frequency vibrations 'of quite large
-      amplitude' (Sect. 3.2) that the model's 'small random deviations' only resemble
+      (coordinate z0); the SAME as the paper model's 1 um (dalpiaz1992_model_adjustments.yaml):
+      the paper says its model's 'small random deviations' give vibrations similar to the
+      measured ones (Sect. 3.2), so the real cam carries the model's deviation, drawn from its
+      own seed stream. Changed from 2 um (a guess: 'twice the model's' for the 'quite large'
+      measured 1-4 kHz vibrations) because of a measured side effect: in the dwells and
+      near the reversals nothing preloads the roller against a rib flank, and 2 um rms of
+      1-4 kHz waviness (x0 acceleration ~480 m/s^2 rms, above the cam law's 376 m/s^2 peak)
+      makes the roller chatter across the SOUND backlash (35 gap closures per revolution
+      instead of 9 without deviation, seed 0), which rings fn1 and adds 29 % to the sound
+      130-220 Hz case band energy: Fig. 3 ratio 3.24 +- 0.41 with 2 um, 5.50 +- 0.45 with
+      1 um, 5.94 +- 0.17 with 0.5 um (10 seeds, docs/dalpiaz1992-reproduction.md §2). The
+      cam waviness therefore cannot be the source of the measured 'quite large' 1-4 kHz
+      member vibrations without destroying the sound/backlash contrast of Fig. 3; the
+      member's 1-4 kHz content now comes from the model-sized deviation through the
+      member-tip mode only (bench/model x1.16 sound, x1.73 increased, seed 0: 'similar'
+      levels, as the paper says of its model, Figs 7-8 rows)
   deviation_correlation:
     value: 0.25
     unit: deg

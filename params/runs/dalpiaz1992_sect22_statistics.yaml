@@ -1,5 +1,5 @@
 notebook: dalpiaz1992_sect22_statistics.ipynb
-description: "Sect. 2.2 of Dalpiaz & Maggiore 1992 on the virtual bench (synthetic): TSA, APD, std, kurtosis, PSD band mean of the case acceleration, sound vs increased backlash, separation over 10 seeds; DAE not modelled"
+description: "Sect. 2.2 of Dalpiaz & Maggiore 1992 on the virtual bench (synthetic): TSA, APD, std, kurtosis, PSD band mean of the case acceleration, sound vs increased backlash, separation over 10 seeds, each run with seeded run-to-run variability (speed, oil viscosity, case damping, sensor remount); DAE not modelled"
 paper: dalpiaz1992
 item: "Sect. 2.2"
 parameters:            # injected by papermill
@@ -9,3 +9,4 @@ parameters:            # injected by papermill
   speed_rpm: 500.0
   n_seeds: 10
   n_revolutions: 20
+  run_variability: true

@@ -8,8 +8,8 @@ SYNTHETIC DATA standing in for the paper's unpublished measurements
   (g1' = 30 um "sound", 125 um "increased", Sect. 3.2) and seeded cam-profile deviations;
 * :func:`truth_model` -- the richer mechanism of the bench (``params/models/
   dalpiaz1992_truth.yaml``): the paper model plus a flexibly mounted tool (the measured
-  275-290 Hz resonance), a member-tip mode and larger profile deviations (the 1-4 kHz
-  vibrations);
+  275-290 Hz resonance), a member-tip mode (1-4 kHz), its own cam-profile deviations
+  (the model's RMS, own seed stream) and squeeze-film-locked rod bearings;
 * :func:`run_bench` -- truth simulation at the bench simulation rate -> bearing forces ->
   :class:`machdyn.bench.CaseStructure` -> case acceleration; output-member acceleration;
   both through :class:`machdyn.bench.AcquisitionChain`; tach from the cam angle; a
@@ -42,7 +42,8 @@ from machdyn.params import load_table
 from machdyn.paths import resolve
 
 __all__ = ["BenchRun", "paper_model", "truth_model", "run_bench",
-           "bench_case_structure", "bearing_forces", "CONDITIONS", "MODEL_FILE",
+           "bench_case_structure", "bearing_forces", "RunVariability", "draw_run_variability",
+           "CONDITIONS", "MODEL_FILE",
            "TRUTH_FILE", "TABLE1_FILE", "ADJUSTMENTS_FILE", "SETTLE_REVOLUTIONS"]
 
 MODEL_FILE = "params/models/dalpiaz1992_3dof.yaml"
@@ -56,7 +57,8 @@ CONDITIONS = {"sound": "g1p_normal", "increased": "g1p_increased"}
 #: revolutions simulated before the record starts and discarded (start-up transient)
 SETTLE_REVOLUTIONS = 2
 
-_STREAMS = {"model_profile": 0, "truth_profile": 1, "case_noise": 2, "member_noise": 3}
+_STREAMS = {"model_profile": 0, "truth_profile": 1, "case_noise": 2, "member_noise": 3,
+            "run_variability": 4}
 _CAM_INPUT = "machdyn.kinematics:dalpiaz1992_cam_input"
 
 
@@ -150,15 +152,17 @@ def paper_model(condition: str = "sound", *, speed_rpm: float = 500.0, seed: int
     return m.with_params("cam_roller", clearance_total=_reduced_backlash(condition))
 
 
-def truth_model(condition: str = "sound", *, speed_rpm: float = 500.0, seed: int = 0) -> Model:
+def truth_model(condition: str = "sound", *, speed_rpm: float = 500.0, seed: int = 0,
+                deviation_rms_m: float | None = None, oil_viscosity_factor: float = 1.0
+                ) -> Model:
     """The bench's truth mechanism: the paper model plus what the real machine has.
 
     Edits of ``params/models/dalpiaz1992_truth.yaml`` (every value reconstructed) applied
     to :func:`paper_model`: the tool taken out of m3 and flexibly mounted on y3 (dof
     ``tool``, element ``tool_mount``: the measured 275-290 Hz resonance, Sect. 3.2), the
     member-tip mode (dof ``member_tip``, element ``tip_mount``, 1-4 kHz) carrying the
-    output-member accelerometer, the truth cam-profile deviations (larger RMS, the
-    "truth_profile" seed stream), and connecting-rod bearings locked by their oil squeeze
+    output-member accelerometer, the truth cam-profile deviations (the model's RMS,
+    its own "truth_profile" seed stream), and connecting-rod bearings locked by their oil squeeze
     film (clearance ``rod_clearance_effective`` = 2 um instead of Table 1's g2 = 60 um,
     which the paper model keeps; reasoning in the params file).
 
@@ -169,6 +173,13 @@ def truth_model(condition: str = "sound", *, speed_rpm: float = 500.0, seed: int
         Cam speed [rev/min].
     seed : int
         Run seed (profile deviations of the truth: stream "truth_profile").
+    deviation_rms_m : float, optional
+        RMS of the truth's cam-profile deviation [m] instead of the truth file's
+        ``deviation_rms`` (0: the cam law alone; for studies of where the case energy
+        comes from, docs/dalpiaz1992-reproduction.md §2).
+    oil_viscosity_factor : float
+        Factor on eta' of the cam-roller squeeze film, Eq. (1) [-] (run-to-run oil
+        temperature, :class:`RunVariability`).
 
     Returns
     -------
@@ -177,7 +188,12 @@ def truth_model(condition: str = "sound", *, speed_rpm: float = 500.0, seed: int
     """
     m = paper_model(condition, speed_rpm=speed_rpm, seed=seed)
     tr = _table(TRUTH_FILE)
-    m = _with_cam(m, speed_rpm=float(speed_rpm), deviation_rms_m=tr["deviation_rms"],
+    dev = tr["deviation_rms"] if deviation_rms_m is None else float(deviation_rms_m)
+    if not (math.isfinite(dev) and dev >= 0):
+        raise MachdynInputError(f"deviation_rms_m must be finite and >= 0, got {deviation_rms_m!r}",
+                                field="deviation_rms_m", fix="e.g. 1e-6 (1 um rms)")
+    m = _with_oil_viscosity(m, oil_viscosity_factor)
+    m = _with_cam(m, speed_rpm=float(speed_rpm), deviation_rms_m=dev,
                   correlation_rad=tr["deviation_correlation"],
                   seed=_stream_seed(int(seed), "truth_profile"))
     # lubricated rod journals: the squeeze film locks them, only the film-floor play is
@@ -200,9 +216,120 @@ def truth_model(condition: str = "sound", *, speed_rpm: float = 500.0, seed: int
 
 
 # ---------------------------------------------------------------------- bench
-def bench_case_structure(params=None) -> CaseStructure:
-    """The bench case structure (``params/dalpiaz1992_bench.yaml``, calibrated masses)."""
-    return CaseStructure.from_params(load_bench_params() if params is None else params)
+def bench_case_structure(params=None, *, damping_factor: float = 1.0) -> CaseStructure:
+    """The bench case structure (``params/dalpiaz1992_bench.yaml``, calibrated masses).
+
+    Parameters
+    ----------
+    params : machdyn.params.ParamTable, optional
+        Bench table (default: the repo's).
+    damping_factor : float
+        Factor on every modal damping ratio [-] (run-to-run variability of the bolted
+        joints, :class:`RunVariability`); frequencies, masses and shapes unchanged.
+
+    Returns
+    -------
+    machdyn.bench.CaseStructure
+    """
+    case = CaseStructure.from_params(load_bench_params() if params is None else params)
+    if float(damping_factor) == 1.0:
+        return case
+    return CaseStructure([dataclasses.replace(m, damping_ratio=m.damping_ratio
+                                              * float(damping_factor)) for m in case.modes])
+
+
+#: bench-table keys of the run-to-run variability (relative standard deviations) and the
+#: RunVariability field each one drives
+_VARIABILITY_KEYS = {"speed_factor": "run_speed_sd",
+                     "oil_viscosity_factor": "run_oil_viscosity_log_sd",
+                     "case_damping_factor": "run_case_damping_log_sd",
+                     "case_sensitivity_factor": "run_case_sensitivity_sd"}
+
+
+@dataclass(frozen=True)
+class RunVariability:
+    """Conditions of one bench run that differ from run to run (SYNTHETIC).
+
+    Sect. 2.2 of Dalpiaz & Maggiore (1992) compares indicators across test runs (sound
+    vs artificially increased backlash; the backlash change needs the subassembly taken
+    apart and reassembled). Between runs the bench then differs in (each value drawn by
+    :func:`draw_run_variability` from ``params/dalpiaz1992_bench.yaml``, source notes
+    there): the cam speed within the drive's regulation, the oil viscosity of the
+    cam-roller squeeze film (Eq. (1)) through the oil temperature, the damping of the
+    bolted case joints, and the sensitivity of the remounted case accelerometer. The
+    nominal run (all factors 1) is the frozen bench of Fig. 3.
+
+    Attributes
+    ----------
+    speed_factor : float
+        Actual / nominal cam speed [-].
+    oil_viscosity_factor : float
+        Factor on eta' of the cam-roller squeeze film [-].
+    case_damping_factor : float
+        Factor on every case modal damping ratio [-].
+    case_sensitivity_factor : float
+        Gain of the case accelerometer relative to its calibration [-].
+    """
+
+    speed_factor: float = 1.0
+    oil_viscosity_factor: float = 1.0
+    case_damping_factor: float = 1.0
+    case_sensitivity_factor: float = 1.0
+
+    def __post_init__(self):
+        for name in _VARIABILITY_KEYS:
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise MachdynInputError(f"{name} must be a finite number > 0, got {v!r}",
+                                        field=name, fix="factors are relative to nominal, e.g. 1.02")
+
+
+def draw_run_variability(seed: int, condition: str, params=None) -> RunVariability:
+    """Draw the run-to-run conditions of one bench run (seeded).
+
+    Speed and sensitivity factors are ``1 + s z``, viscosity and damping factors
+    ``exp(s z)`` (log-normal: positive, multiplicative), with ``z`` standard normal
+    clipped to +-3 and ``s`` the table's ``run_speed_sd``, ``run_oil_viscosity_log_sd``,
+    ``run_case_damping_log_sd``, ``run_case_sensitivity_sd``. The stream is
+    ``SeedSequence([seed, 4, k])`` with ``k`` the index of the condition: each (seed,
+    condition) is its own test run (the backlash change is a reassembly).
+
+    Parameters
+    ----------
+    seed : int
+        Run seed.
+    condition : {"sound", "increased"}
+    params : machdyn.params.ParamTable, optional
+        Bench table (default: the repo's).
+
+    Returns
+    -------
+    RunVariability
+    """
+    seed = _check_seed(seed)
+    condition = _check_condition(condition)
+    p = load_bench_params() if params is None else params
+    k = list(CONDITIONS).index(condition)
+    rng = np.random.default_rng(np.random.SeedSequence([seed, _STREAMS["run_variability"], k]))
+    z = np.clip(rng.standard_normal(len(_VARIABILITY_KEYS)), -3.0, 3.0)
+    sd = {f: float(p[key]) for f, key in _VARIABILITY_KEYS.items()}
+    return RunVariability(
+        speed_factor=float(1.0 + sd["speed_factor"] * z[0]),
+        oil_viscosity_factor=float(np.exp(sd["oil_viscosity_factor"] * z[1])),
+        case_damping_factor=float(np.exp(sd["case_damping_factor"] * z[2])),
+        case_sensitivity_factor=float(1.0 + sd["case_sensitivity_factor"] * z[3]))
+
+
+def _with_oil_viscosity(model: Model, factor: float) -> Model:
+    """The model with eta' of the cam-roller squeeze film (Eq. (1)) multiplied by ``factor``."""
+    if not (math.isfinite(float(factor)) and float(factor) > 0):
+        raise MachdynInputError(f"oil_viscosity_factor must be finite and > 0, got {factor!r}",
+                                field="oil_viscosity_factor", fix="e.g. 1.0 (nominal eta')")
+    if float(factor) == 1.0:
+        return model
+    film = dict(model.element("cam_roller").params["squeeze_film"])
+    film["viscosity"] = float(film["viscosity"]) * float(factor)
+    return model.with_params("cam_roller", squeeze_film=film)
 
 
 def bearing_forces(result, model: Model) -> dict:
@@ -249,6 +376,8 @@ class BenchRun:
     time_s : numpy.ndarray
         Recording times [s] (0 = first recorded sample).
     speed_rpm : float
+        Actual cam speed of the run [rev/min] (the nominal one unless a
+        :class:`RunVariability` changed it; the recording's ``speed_hz`` is the nominal).
     condition : str
     seed : int
     revolution_start_s : numpy.ndarray
@@ -260,7 +389,8 @@ class BenchRun:
         True bearing forces ``lever_pin``, ``guide`` at the recording instants [N].
     info : dict
         ``fs_simulation_hz``, ``dt_s``, ``settle_revolutions``, ``record_start_s`` (time
-        of the first recorded sample in the simulation), acquisition infos, path written.
+        of the first recorded sample in the simulation), acquisition infos, path written,
+        ``variability`` (the :class:`RunVariability` used), ``nominal_speed_rpm``.
     """
 
     recording: Recording
@@ -277,8 +407,8 @@ class BenchRun:
 
 
 def run_bench(condition: str = "sound", *, speed_rpm: float = 500.0, n_revolutions: int = 20,
-              seed: int = 0, write_to=None, settle_revolutions: int = SETTLE_REVOLUTIONS
-              ) -> BenchRun:
+              seed: int = 0, write_to=None, settle_revolutions: int = SETTLE_REVOLUTIONS,
+              variability=None) -> BenchRun:
     """Run the virtual test bench once (SYNTHETIC recording).
 
     The truth mechanism (:func:`truth_model`) is simulated at the bench simulation rate
@@ -308,6 +438,14 @@ def run_bench(condition: str = "sound", *, speed_rpm: float = 500.0, n_revolutio
         starts at rest in the middle of its backlashes and the first rise settles it on
         its periodic motion; the revolution-to-revolution change of the case signal is
         at the noise level from the 2nd revolution on, tests/test_study_bench.py).
+    variability : None, bool or RunVariability
+        Run-to-run conditions. ``None``/``False`` (default): the nominal, frozen bench
+        (Fig. 3: only g1 changes). ``True``: drawn by :func:`draw_run_variability` from
+        ``seed`` and ``condition``. A :class:`RunVariability`: used as given. The cam
+        then turns at ``speed_rpm x speed_factor`` (``BenchRun.speed_rpm``; the
+        recording's nominal speed stays ``speed_rpm``); the other factors act on the
+        truth's squeeze film, the case damping and the case sensor gain
+        (``true_case_acc`` is the case motion before the sensor).
 
     Returns
     -------
@@ -324,6 +462,18 @@ def run_bench(condition: str = "sound", *, speed_rpm: float = 500.0, n_revolutio
                                 f"{settle_revolutions!r}", field="settle_revolutions",
                                 fix="e.g. 2")
     p = load_bench_params()
+    if variability is None or variability is False:
+        var = RunVariability()
+    elif variability is True:
+        var = draw_run_variability(seed, condition, p)
+    elif isinstance(variability, RunVariability):
+        var = variability
+    else:
+        raise MachdynInputError(f"variability must be None, a bool or a RunVariability, got "
+                                f"{variability!r}", field="variability",
+                                fix="e.g. variability=True (drawn from the seed)")
+    nominal_rpm = rpm
+    rpm = rpm * var.speed_factor
     fs_sim, fs_rec = float(p["fs_simulation"]), float(p["fs_recording"])
     dec = int(round(fs_sim / fs_rec))
     period = 60.0 / rpm
@@ -331,16 +481,17 @@ def run_bench(condition: str = "sound", *, speed_rpm: float = 500.0, n_revolutio
     k0 = int(math.ceil(settle_revolutions * period * fs_rec - 1e-9))
     n_rec = int(math.floor(n_revolutions * period * fs_rec + 1e-9))
     n_sim = (k0 + n_rec) * dec
-    model = truth_model(condition, speed_rpm=rpm, seed=seed)
+    model = truth_model(condition, speed_rpm=rpm, seed=seed,
+                        oil_viscosity_factor=var.oil_viscosity_factor)
     res = simulate(model, (n_sim + 2) / fs_sim, output_rate_hz=fs_sim)
     t_sim = res.time_s[:n_sim]
     forces = {k: v[:n_sim] for k, v in bearing_forces(res, model).items()}
-    case = bench_case_structure(p)
+    case = bench_case_structure(p, damping_factor=var.case_damping_factor)
     a_case = case.response(forces, fs_sim)["case"]
     a_member = res.coordinate("member_tip", "acceleration")[:n_sim]
     case_chain = AcquisitionChain.from_params(p, "case_acc")
     mem_chain = AcquisitionChain.from_params(p, "member_acc")
-    rec_case, _, info_case = case_chain.record(a_case, fs_sim,
+    rec_case, _, info_case = case_chain.record(a_case * var.case_sensitivity_factor, fs_sim,
                                                seed=_stream_seed(seed, "case_noise"))
     rec_mem, _, info_mem = mem_chain.record(a_member, fs_sim,
                                             seed=_stream_seed(seed, "member_noise"))
@@ -359,17 +510,22 @@ def run_bench(condition: str = "sound", *, speed_rpm: float = 500.0, n_revolutio
     notes = (f"truth mechanism {TRUTH_FILE} on {MODEL_FILE}; condition {condition} "
              f"(g1' = {g1p * 1e6:.0f} um); {rpm:g} rpm; {settle_revolutions} settle "
              f"revolution(s) discarded")
+    if var != RunVariability():
+        notes += (f"; run-to-run variability: speed x{var.speed_factor:.4f}, oil viscosity "
+                  f"x{var.oil_viscosity_factor:.3f}, case damping x{var.case_damping_factor:.3f}, "
+                  f"case sensor gain x{var.case_sensitivity_factor:.4f}")
     channels = {"case_acc": (rec_case[sl], "acceleration", "m/s^2", None),
                 "member_acc": (rec_mem[sl], "acceleration", "m/s^2", "y3")}
     written = None
     if write_to is not None:
-        written = write_bench_recording(write_to, channels, fs_rec, tach=tach, speed_rpm=rpm,
+        written = write_bench_recording(write_to, channels, fs_rec, tach=tach,
+                                        speed_rpm=nominal_rpm,
                                         notes=notes, seed=seed, params_sha256=p.sha256)
-    recording = _recording(channels, fs_rec, tach, rpm, notes, seed, p.sha256)
+    recording = _recording(channels, fs_rec, tach, nominal_rpm, notes, seed, p.sha256)
     info = {"fs_simulation_hz": fs_sim, "dt_s": res.info["dt_s"],
             "settle_revolutions": int(settle_revolutions), "record_start_s": t0,
             "decimation": dec, "case_acquisition": info_case, "member_acquisition": info_mem,
-            "written": written}
+            "written": written, "variability": var, "nominal_speed_rpm": nominal_rpm}
     return BenchRun(recording=recording, true_case_acc=a_case[::dec][sl].copy(),
                     true_member_acc=a_member[::dec][sl].copy(), time_s=time_s,
                     speed_rpm=rpm, condition=condition, seed=seed, revolution_start_s=rev,

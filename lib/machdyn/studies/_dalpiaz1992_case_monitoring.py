@@ -272,6 +272,11 @@ class IndicatorSeparation:
         Indicator -> :func:`separation_index`.
     relative_change : dict of str to float
         Indicator -> mean(increased) / mean(sound) - 1.
+    log_separation : dict of str to float
+        Indicator -> :func:`separation_index` of the natural logarithms of the values
+        (every indicator is positive): the separation for a multiplicative scatter, in
+        which an indicator and any power of it (std and the band power of a band-limited
+        signal) score the same.
     example : dict
         First seed's records for the figures: ``fs_hz``, ``tach_s``, ``sound``/``increased``
         case accelerations [m/s^2], ``apd_reference`` (the baseline APD).
@@ -283,11 +288,12 @@ class IndicatorSeparation:
     separation: dict
     relative_change: dict
     example: dict = field(default_factory=dict)
+    log_separation: dict = field(default_factory=dict)
 
 
 def indicator_separation(seeds=range(10), *, speed_rpm: float = 500.0, n_revolutions: int = 20,
-                         baseline_seed: int = 1000, apd_sigmas: float = 4.0
-                         ) -> IndicatorSeparation:
+                         baseline_seed: int = 1000, apd_sigmas: float = 4.0,
+                         run_variability: bool = False) -> IndicatorSeparation:
     """Sect. 2.2 of Dalpiaz & Maggiore (1992) on the bench: which indicator separates best.
 
     A sound baseline run (``baseline_seed``, not among ``seeds``) gives the reference APD
@@ -296,6 +302,12 @@ def indicator_separation(seeds=range(10), *, speed_rpm: float = 500.0, n_revolut
     :func:`case_indicators` of the recorded case acceleration (TSA with the recorded
     tach); :func:`separation_index` over the seeds.
 
+    With ``run_variability=True`` every run (the baseline too) is its own test run with
+    the seeded run-to-run conditions of :func:`machdyn.studies.draw_run_variability`
+    (speed within the drive's regulation, oil viscosity, case damping after reassembly,
+    accelerometer remount), as the paper's indicators were compared across runs; the
+    default is the frozen bench (only g1 changes).
+
     Parameters
     ----------
     seeds : iterable of int
@@ -303,23 +315,30 @@ def indicator_separation(seeds=range(10), *, speed_rpm: float = 500.0, n_revolut
     n_revolutions : int
     baseline_seed : int
     apd_sigmas : float
+    run_variability : bool
+        Seeded run-to-run variability of the bench (see above).
 
     Returns
     -------
     IndicatorSeparation
+        ``example["variability"]``: condition -> list of the
+        :class:`machdyn.studies.RunVariability` of each seed's run.
     """
     seeds = _seeds(seeds)
     if baseline_seed in seeds:
         raise MachdynInputError(f"baseline_seed {baseline_seed} is among the seeds",
                                 field="baseline_seed", fix="use a seed outside the comparison")
+    var = bool(run_variability)
     base = run_bench("sound", speed_rpm=speed_rpm, n_revolutions=n_revolutions,
-                     seed=baseline_seed)
+                     seed=baseline_seed, variability=var)
     ref = reference_apd(base.recording["case_acc"], sigmas=apd_sigmas)
     vals = {"sound": {k: [] for k in INDICATORS}, "increased": {k: [] for k in INDICATORS}}
-    example = {}
+    example = {"variability": {"sound": [], "increased": []}}
     for seed in seeds:
         for cond in ("sound", "increased"):
-            run = run_bench(cond, speed_rpm=speed_rpm, n_revolutions=n_revolutions, seed=seed)
+            run = run_bench(cond, speed_rpm=speed_rpm, n_revolutions=n_revolutions, seed=seed,
+                            variability=var)
+            example["variability"][cond].append(run.info["variability"])
             rec = run.recording
             tach = tach_edge_times(rec["tach"], rec.fs_hz)
             ind = case_indicators(rec["case_acc"], rec.fs_hz, tach_times_s=tach,
@@ -333,8 +352,9 @@ def indicator_separation(seeds=range(10), *, speed_rpm: float = 500.0, n_revolut
     inc = {k: np.array(v) for k, v in vals["increased"].items()}
     sep = {k: separation_index(snd[k], inc[k]) for k in INDICATORS}
     rel = {k: float(np.mean(inc[k]) / np.mean(snd[k]) - 1.0) for k in INDICATORS}
+    log_sep = {k: separation_index(np.log(snd[k]), np.log(inc[k])) for k in INDICATORS}
     example["apd_reference"] = ref
-    return IndicatorSeparation(seeds, snd, inc, sep, rel, example)
+    return IndicatorSeparation(seeds, snd, inc, sep, rel, example, log_sep)
 
 
 @dataclass(frozen=True)
