@@ -54,6 +54,25 @@ def test_null_cycle_recordings_false_alarms_within_binomial_bound():
     assert cal.p_values.mean() > 0.3
 
 
+@pytest.mark.slow  # ~25 s: make validate
+def test_hardest_null_case_over_100_seeds_is_at_the_nominal_rate():
+    # The 20-seed test above sits at 3/20, the binomial limit; 100 seeds resolve the rate:
+    # measured 5/100 (and 20/400 = 5.0 %, Clopper-Pearson 3.1-7.6 %, in session 2).
+    # B(100, 0.05): 9 is the largest count consistent with 5 % at 95 % one-sided confidence;
+    # the interval must contain the nominal rate and the p-values must not be skewed small.
+    cal = calibrate_false_alarms(_null_cycle_alignment, n_seeds=100, false_alarm_rate=ALPHA)
+    assert cal.max_consistent == int(stats.binom.ppf(0.95, 100, ALPHA)) == 9
+    assert cal.n_false_alarms <= 9, cal
+    assert cal.interval[0] <= ALPHA <= cal.interval[1]
+    # the p-values are valid at the other small levels too (a detector used at alpha = 0.01
+    # or 0.10 keeps its rate): counts within the binomial 95 % bound of each level. (They
+    # are NOT uniform near 1 -- the max statistic's p-values bunch below ~0.8, 200 seeds --
+    # so their mean is not a valid check; only the lower tail matters for false alarms.)
+    p = np.asarray(cal.p_values)
+    for level in (0.01, 0.10, 0.20):
+        assert np.sum(p <= level) <= stats.binom.ppf(0.95, 100, level), (level, np.sum(p <= level))
+
+
 def test_model_run_to_run_scatter_enters_the_noise_floor():
     # the model itself is stochastic: 30 model cycles with white scatter sigma 0.6 per angle
     # sample; its mean carries noise sd 0.6/sqrt(30) = 0.11, 1.7x the recording's TSA noise
