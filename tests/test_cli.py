@@ -41,3 +41,15 @@ def test_bad_input_exit_code_and_message(tmp_path, capsys):
 def test_reproduce_only_no_match(capsys):
     assert main(["reproduce", "--only", "no_such_notebook*", "--list"]) == 2
     assert "matches no notebook" in capsys.readouterr().err
+
+
+def test_help_does_not_import_the_diagnosis():
+    # `python -m machdyn --help` (and every command but diagnose) must not pay the ~2 s import
+    # of machdyn.diagnose (numba, scipy.optimize, the hypothesis library): the parser lists
+    # the command from a stub and main() builds its options only when the command is used
+    code = ("import sys; from machdyn.cli import build_parser; p = build_parser(); "
+            "h = p.format_help(); print('machdyn.diagnose' in sys.modules, 'diagnose' in h)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["False", "True"]
+    # ... and the diagnose sub-command still gets its full options (test_subcommand_help)

@@ -99,3 +99,75 @@ def test_recordings_that_do_not_fit_the_model_are_refused(paper1):
     with pytest.raises(MachdynInputError) as e:                   # fs 10 kHz < 2 x 6 kHz
         diagnose(paper1, _rec(), band_hz=6000.0, progress=False)
     assert e.value.field == "fs_hz" and "twice" in str(e.value)
+
+
+# ---------------------------------------------------------------- decision: multiple testing
+def _fake_fits(d):
+    """CandidateFit stand-ins with per-held-out-cycle improvements d (m, n)."""
+    from types import SimpleNamespace
+    return [SimpleNamespace(error=None, improvement=row, p_value=1.0) for row in d]
+
+
+def test_family_wise_rate_over_correlated_null_candidates_is_controlled():
+    # 25 null candidates fitted to the same residual: per held-out cycle improvements share
+    # a common symmetric part (correlation 0.8 between candidates), 12 held-out cycles
+    # (a 24-cycle record). Over 400 seeded replicates the max-T adjusted p-values give at
+    # least one p < 0.05 in a fraction consistent with 0.05 (binomial(400, 0.05): mean 20,
+    # P(X >= 33) < 0.3 %), while the smallest per-candidate p does so far more often (the
+    # inflation the adjustment removes; ~ 1 - 0.95^m_eff with m_eff > 3 here)
+    from machdyn.diagnose._decide import family_wise_p
+    rng = np.random.default_rng(7)
+    # every sign pattern of 12 cycles, for the per-candidate (unadjusted) exact p-values
+    eps = 1.0 - 2.0 * ((np.arange(4096)[:, None] >> np.arange(12)) & 1)
+    any_family = any_single = 0
+    for _ in range(400):
+        common = rng.normal(size=12)
+        d = np.sqrt(0.8) * common + np.sqrt(0.2) * rng.normal(size=(25, 12))
+        any_family += min(family_wise_p(_fake_fits(d))) < 0.05
+        t = np.einsum("cr,pr->cp", d / np.sqrt(np.sum(d ** 2, axis=1))[:, None], eps)
+        any_single += np.min(np.mean(t >= t[:, :1] - 1e-12, axis=1)) < 0.05  # col 0: no flip
+    assert any_family <= 32
+    assert any_single >= 2 * 32
+
+
+def test_a_real_improvement_survives_the_adjustment():
+    # one candidate improves every held-out cycle by 3 sd of the null candidates' scatter:
+    # its adjusted p is at the exact test's resolution (all 2^12 flips enumerated; only the
+    # observed pattern reaches its statistic) and below alpha = 0.01; nulls stay large
+    from machdyn.diagnose._decide import family_wise_p
+    rng = np.random.default_rng(3)
+    d = rng.normal(size=(25, 12))
+    d[4] = 3.0 + rng.normal(size=12)
+    p = family_wise_p(_fake_fits(d))
+    assert p[4] == pytest.approx(1 / 4096) and p[4] < 0.01
+    assert np.median(np.delete(p, 4)) > 0.3
+
+
+def test_a_wrong_angle_offset_of_a_few_samples_is_reestimated_with_the_fit(paper1):
+    # the alignment's offset is a nuisance parameter refitted with every prediction
+    # (refit_offset_deg, +-3 deg): a predictor whose offset is 2 angle samples off (the
+    # synthetic recording's true offset is 0) fits the larger backlash as well as the right
+    # one, and reports the re-estimated offset (back to 0 within a tenth of a sample: the
+    # cross-correlation's Newton step is sub-sample)
+    truth = paper1.with_params("cam_roller", clearance_total=3 * G1)
+    rec = simulated_recording(truth, channel_dof="y3", n_cycles=24, cycle_frequency_hz=F_CYCLE,
+                              noise_sigma=60.0, seed=1)
+    target = resolve_target(paper1, rec)
+    s0 = CyclePredictor(target, F_CYCLE, 2048, 1023).run(paper1)
+    al = align_recording(rec, "signal", s0.channel, simulated_domain="cycle", band_hz=2000.0,
+                         estimate_offset=False)
+    h = HYPOTHESES["backlash"]
+    (place,) = [p for p in h.places(paper1) if p.element == "cam_roller"]
+    step = 2 * np.pi / al.samples_per_cycle
+    fits = []
+    for off in (0.0, 2 * step):
+        pred = CyclePredictor(target, F_CYCLE, al.samples_per_cycle, al.max_order,
+                              int(al.analysis_orders.min()), off)
+        fits.append(fit_candidate("backlash", place, h.parameters(paper1, place, pred.run(paper1)),
+                                  paper1, pred, prepare_fit_data(al), seed=1))
+    right, wrong = fits
+    assert abs(np.deg2rad(wrong.offset_deg)) < 0.1 * step
+    assert abs(np.deg2rad(wrong.base_offset_deg)) < 0.5 * step   # the base's: 0.25, biased
+    assert wrong.heldout_nrmse_after == pytest.approx(right.heldout_nrmse_after, rel=0.02)
+    g_r, g_w = (f.params["clearance_total"] for f in fits)
+    assert abs(g_w["value"] - g_r["value"]) < 0.5 * g_r["std"]

@@ -84,6 +84,30 @@ def test_unmodelled_mode_adds_a_natural_frequency_at_the_requested_value(paper1)
     assert np.min(np.abs(f1 - 280.0)) < 2.8
     # the existing modes barely move (mu = 1e-3): within 1 %
     assert np.all([np.min(np.abs(f1 - f)) < 0.01 * f for f in f0])
+    # the modal mass is split off the host: total (rigid-body) mass conserved exactly, the
+    # host keeps (1 - mu) of its mass
+    assert sum(d.mass for d in edited.dofs) == pytest.approx(sum(d.mass for d in paper1.dofs), rel=1e-12)
+    assert edited.dof("y3").mass == pytest.approx((1 - 1e-3) * paper1.dof("y3").mass, rel=1e-12)
+
+
+def test_unmodelled_mode_split_off_the_host_reproduces_a_flexibly_mounted_part(paper1):
+    # The virtual bench's tool (params/models/dalpiaz1992_truth.yaml): 0.30 kg of m3 on a
+    # 0.78 MN/m mount, c = q_t k_t. The hypothesis with mu = 0.30 / m3, f_a = sqrt(k_t/m_t)/(2 pi)
+    # and zeta = q_t 2 pi f_a / 2 is the same mechanism, so every natural frequency agrees
+    # (to rounding, 1e-9 relative).
+    from machdyn.diagnose._suite import _tool_mode
+    truth = _tool_mode(paper1)
+    tool_mass, k_t = truth.dof("tool").mass, truth.element("tool_mount").params["stiffness"]
+    q_t = truth.element("tool_mount").params["damping_q"]
+    f_a = np.sqrt(k_t / tool_mass) / (2 * np.pi)
+    h = HYPOTHESES["unmodelled_mode"]
+    hyp = h.apply(paper1, Place(dofs=("y3",), band_hz=(275.0, 290.0)),
+                  {"mode_frequency": f_a, "mode_mass_ratio": tool_mass / paper1.dof("y3").mass,
+                   "mode_damping_ratio": q_t * 2 * np.pi * f_a / 2})
+    fa = modal_analysis(truth, at={"x2": 0.04}).frequencies_hz
+    fb = modal_analysis(hyp, at={"x2": 0.04}).frequencies_hz
+    assert np.allclose(np.sort(fa), np.sort(fb), rtol=1e-9)
+    assert np.min(np.abs(fa - 283.0)) < 2.0        # docs: 282.5-283.6 Hz over the stroke
 
 
 def test_backlash_sets_the_clearance_and_turns_a_spring_into_a_gap(paper1):
@@ -176,3 +200,17 @@ def test_unmodelled_mode_signature_sees_a_narrow_band():
     # all of a line's power is within +-2 orders; white noise puts 5/200 of it there
     assert sig(line) > 0.99
     assert sig(broad) < 0.1
+
+
+def test_position_dependent_stiffness_keeps_one_of_two_coordinates_that_move_together(paper1):
+    # The rod's ends y2 (master x2) and y3 move together over the 75 mm stroke (they differ
+    # by the rod's um deflection): k(x2) and k(y3) are the same function up to an affine map,
+    # so they are one place (two made a tie: 'ambiguous'). Without a simulation both are
+    # proposed (structure only).
+    h = HYPOTHESES["position_dependent_stiffness"]
+    k = paper1.element("rod").params["stiffness"]
+    base = paper1.with_params("rod", stiffness=float(np.mean(k.y)))
+    assert [p.coordinate for p in h.places(base) if p.element == "rod"] == ["x2", "y3"]
+    r = simulate(base, 0.24, output_rate_hz=5000)
+    assert abs(np.corrcoef(r.coordinate("x2"), r.coordinate("y3"))[0, 1]) > 0.999
+    assert [p.coordinate for p in h.places(base, None, r) if p.element == "rod"] == ["x2"]

@@ -138,3 +138,34 @@ def test_locate_rejects_bad_settings():
     with pytest.raises(MachdynInputError) as e:
         locate_mismatch(rec.recorded)
     assert e.value.field == "alignment"
+
+
+def test_excess_peak_finds_a_weak_missing_line_under_a_stronger_shifted_component():
+    # The "machine" has the model's orders, but order 11 is shifted in phase by 1.2 rad (a
+    # shifted existing mode: residual amplitude 2 * 0.4 * sin(0.6) = 0.45, same recorded
+    # amplitude as the model's), plus a line at order 27 (667 Hz) of amplitude 0.08 the
+    # model lacks altogether. The ordinary band statistic peaks at order 11; the excess
+    # statistic (|mean R| - |S|) / sd is ~0 there (equal amplitudes) and ~14 at order 27:
+    # per-order amplitude noise sigma sqrt(2 / 202) / sqrt(300) = 0.0081 (x the resampler's
+    # low-pass), 0.08 / 0.0081 = 10-14 against a family-wise threshold of ~3.5.
+    from machdyn.diagnose._synthetic import DEFAULT_MODEL_ORDERS, _model
+    truth = dict(DEFAULT_MODEL_ORDERS)
+    truth[11] = (0.4, 0.7 + 1.2)
+    truth[27] = (0.08, 0.5)
+    rec = synthetic_cycle_record(seed=5, model_orders=truth)
+    phi = 2 * np.pi * np.arange(SPC) / SPC
+    al = align_to_cycle(rec.recorded, _model(phi, DEFAULT_MODEL_ORDERS), rec.fs_hz, speed_hz=F0,
+                        samples_per_cycle=SPC, simulated_domain="cycle", max_offset_deg=1.0)
+    mm = locate_mismatch(al, false_alarm_rate=ALPHA, seed=5)
+    assert mm.significant
+    strongest = int(mm.orders[int(np.argmax(mm.z_band))])
+    assert strongest == 11                                   # the shifted component dominates
+    peaks = mm.excess_peaks
+    assert peaks and peaks[0].lo_order <= 27 <= peaks[0].hi_order
+    assert peaks[0].peak_hz == pytest.approx(27 * al.cycle_frequency_hz)
+    assert not any(b.lo_order <= 11 <= b.hi_order for b in peaks)
+    # a null recording locates nothing, hence proposes no peak
+    null = synthetic_cycle_record(seed=6)
+    al0 = align_to_cycle(null.recorded, null.model_cycle, null.fs_hz, speed_hz=F0,
+                         samples_per_cycle=SPC, simulated_domain="cycle")
+    assert locate_mismatch(al0, false_alarm_rate=ALPHA, seed=6).excess_peaks == ()

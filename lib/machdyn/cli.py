@@ -88,8 +88,20 @@ def _cmd_check(args) -> int:
     return 0
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The argparse tree of ``python -m machdyn``."""
+_DIAGNOSE_HELP = "diagnose model-recording discrepancies"
+
+
+def build_parser(*, with_diagnose: bool = False) -> argparse.ArgumentParser:
+    """The argparse tree of ``python -m machdyn``.
+
+    Parameters
+    ----------
+    with_diagnose : bool
+        Build the ``diagnose`` sub-command's full options (imports :mod:`machdyn.diagnose`,
+        numba and scipy: ~2 s). Default: a stub that only lists the command, so
+        ``python -m machdyn --help`` and the other commands start without that import;
+        :func:`main` builds the full tree when the command is ``diagnose``.
+    """
     p = argparse.ArgumentParser(
         prog="python -m machdyn",
         description="machdyn — reproducible workbook for machine dynamics and condition "
@@ -98,9 +110,12 @@ def build_parser() -> argparse.ArgumentParser:
         epilog="Start with `make reproduce` (all figures + report) or `make test`.")
     p.add_argument("--version", action="version", version=_version())
     sub = p.add_subparsers(dest="command", metavar="<command>")
-    from .diagnose._cli import add_diagnose_parser
+    if with_diagnose:
+        from .diagnose._cli import add_diagnose_parser
 
-    add_diagnose_parser(sub)
+        add_diagnose_parser(sub)
+    else:
+        sub.add_parser("diagnose", help=_DIAGNOSE_HELP, add_help=False)
 
     r = sub.add_parser(
         "reproduce", help="run notebooks and rebuild figures/report.json + REPORT.md",
@@ -145,7 +160,9 @@ def _version() -> str:
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point; returns the exit code (2 for bad input, with the error on stderr)."""
-    parser = build_parser()
+    tokens = sys.argv[1:] if argv is None else list(argv)
+    command = next((t for t in tokens if not t.startswith("-")), None)
+    parser = build_parser(with_diagnose=command == "diagnose")
     args = parser.parse_args(argv)
     if not getattr(args, "func", None):
         parser.print_help()

@@ -338,10 +338,57 @@ def _estimate_offset(rec: np.ndarray, sim: np.ndarray, orders: np.ndarray,
     m = rec.shape[1]
     r_spec = np.fft.rfft(rec.mean(axis=0))[orders]
     s_spec = np.fft.rfft(sim)[orders]
-    p = r_spec * np.conj(s_spec)
-    weight = np.where(orders == 0, 1.0, 2.0)
     if not np.any(np.abs(s_spec) > 0):
         return 0.0, float("nan")
+    phi, p, weight, k = _offset_maximum(r_spec, s_spec, orders, m, max_offset_deg)
+    # linearised standard error: d(c')/dR in the direction of each cycle's deviation
+    e = np.exp(1j * k * phi)
+    d2 = np.sum(weight * np.real(-(k ** 2) * p * e))
+    dev = np.fft.rfft(rec - rec.mean(axis=0), axis=1)[:, orders]
+    dfd = np.sum(weight * np.real(1j * k * dev * np.conj(s_spec) * e), axis=1)
+    n = rec.shape[0]
+    var_f = np.sum(dfd ** 2) / (n * (n - 1))
+    std = float(np.sqrt(var_f) / abs(d2)) if d2 < 0 else float("nan")
+    return float(np.angle(np.exp(1j * phi))), std
+
+
+def refine_offset(recorded_tsa, model_cycle, orders, max_offset_deg: float) -> float:
+    """Angle shift (rad) that best aligns a model cycle with a recorded TSA, within a bound.
+
+    The same estimator as the alignment's offset (maximum of the circular cross-correlation
+    over ``orders``, Newton on the trigonometric polynomial), for re-aligning an *edited*
+    model: the alignment's offset is estimated once against the base model, and a model
+    that lacks physics biases it (paper 1's model against a recording with the 283 Hz tool:
+    0.46 deg, i.e. 16 deg of phase at order 34). Shift the model cycle by the result with
+    :func:`_shift_cycles` (``recorded(theta) ~ model(theta - shift)``).
+
+    Parameters
+    ----------
+    recorded_tsa, model_cycle : ndarray, shape (M,)
+        On the same angle grid (unit of the channel).
+    orders : ndarray of int
+        Orders used.
+    max_offset_deg : float
+        Bound on the shift, deg.
+
+    Returns
+    -------
+    float
+        Shift, rad (0 when the model has no content in ``orders``).
+    """
+    m = np.asarray(recorded_tsa).size
+    r_spec = np.fft.rfft(recorded_tsa)[orders]
+    s_spec = np.fft.rfft(model_cycle)[orders]
+    if not np.any(np.abs(s_spec) > 0):
+        return 0.0
+    return float(np.angle(np.exp(1j * _offset_maximum(r_spec, s_spec, orders, m,
+                                                      max_offset_deg)[0])))
+
+
+def _offset_maximum(r_spec, s_spec, orders, m, max_offset_deg):
+    """Maximum of c(phi) = Re sum_k w_k R_k conj(S_k) exp(i k phi): (phi, p, w, k)."""
+    p = r_spec * np.conj(s_spec)
+    weight = np.where(orders == 0, 1.0, 2.0)
     k = orders.astype(float)
     n_grid = 8 * m
     grid = np.zeros(n_grid, dtype=complex)
@@ -365,15 +412,7 @@ def _estimate_offset(rec: np.ndarray, sim: np.ndarray, orders: np.ndarray,
             break
     if max_offset_deg is not None:
         phi = float(np.clip(phi, -bound, bound))
-    # linearised standard error: d(c')/dR in the direction of each cycle's deviation
-    e = np.exp(1j * k * phi)
-    d2 = np.sum(weight * np.real(-(k ** 2) * p * e))
-    dev = np.fft.rfft(rec - rec.mean(axis=0), axis=1)[:, orders]
-    dfd = np.sum(weight * np.real(1j * k * dev * np.conj(s_spec) * e), axis=1)
-    n = rec.shape[0]
-    var_f = np.sum(dfd ** 2) / (n * (n - 1))
-    std = float(np.sqrt(var_f) / abs(d2)) if d2 < 0 else float("nan")
-    return float(np.angle(np.exp(1j * phi))), std
+    return phi, p, weight, k
 
 
 # ------------------------------------------------------------------------------------

@@ -15,9 +15,10 @@ prescribes it.
 
 def add_diagnose_parser(subparsers):
     """Add the ``diagnose`` sub-command to an argparse ``subparsers`` object."""
+    from machdyn.cli import _DIAGNOSE_HELP
+
     from .hypotheses import EFFECTS
-    p = subparsers.add_parser("diagnose", help="diagnose model-recording discrepancies",
-                              description=_HELP)
+    p = subparsers.add_parser("diagnose", help=_DIAGNOSE_HELP, description=_HELP)
     p.add_argument("--model", required=True, metavar="MODEL.yaml",
                    help="model file (docs/model-format.md)")
     p.add_argument("--recording", required=True, metavar="REC.csv",
@@ -32,6 +33,11 @@ def add_diagnose_parser(subparsers):
                    help="family-wise false-alarm rate and test level (default 0.01)")
     p.add_argument("--seed", type=int, default=0, help="seed of the sign flips (default 0)")
     p.add_argument("--band", type=float, metavar="HZ", help="top of the band of interest, Hz")
+    p.add_argument("--validation", metavar="REC", help="records without a cycle: a second "
+                   "recording held out for scoring (default: alternate blocks of --recording)")
+    p.add_argument("--hold", metavar="EFFECT.PARAM=VALUE", action="append", default=[],
+                   help="fix a hypothesis parameter at a known SI value (repeatable), e.g. "
+                        "coulomb_friction.mu=1e-4 for a constant-preload friction")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=run_diagnose)
     return p
@@ -41,11 +47,21 @@ def run_diagnose(args) -> int:
     """Run the sub-command; prints the verdict sentence; returns the exit code (0)."""
     from ._diagnose import diagnose
     from ._write import engineer_summary
+    from ._timedomain import TimeDiagnosisResult, time_summary
+    hold = {}
+    for item in getattr(args, "hold", None) or []:
+        key, sep, value = item.partition("=")
+        if not sep:
+            from machdyn.errors import MachdynInputError
+            raise MachdynInputError(f"--hold '{item}' has no '='", field="--hold",
+                                    fix="write EFFECT.PARAM=VALUE, e.g. coulomb_friction.mu=1e-4")
+        hold[key.strip()] = value.strip()
     res = diagnose(args.model, args.recording, channel=args.channel, effects=args.effects,
                    jobs=args.jobs, false_alarm_rate=args.false_alarm_rate, seed=args.seed,
-                   out_dir=args.out, progress=not args.no_progress, band_hz=args.band)
+                   out_dir=args.out, progress=not args.no_progress, band_hz=args.band,
+                   validation=getattr(args, "validation", None), hold=hold or None)
     print(f"verdict: {res.verdict}")
-    print(engineer_summary(res))
+    print(time_summary(res) if isinstance(res, TimeDiagnosisResult) else engineer_summary(res))
     if args.out:
         print(f"report: {res.files.get('report.md')}")
     return 0

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -58,6 +58,11 @@ class DiagnosisResult:
     alignment, mismatch
         Of the base model.
     runtime_s : float
+    predictor : CyclePredictor
+        With the final model's settled state as its warm state.
+    kernel_signatures : int
+        Compiled specialisations of the FD kernel (in this process and every worker) at
+        the end: 1 — every candidate runs through the same compiled kernel.
     """
 
     report: dict
@@ -71,12 +76,23 @@ class DiagnosisResult:
     files: dict = field(default_factory=dict)
     base_prediction: np.ndarray | None = None
     predictor: object = None
+    kernel_signatures: int = 0
+
+    @property
+    def accepted(self) -> list:
+        """The named effects in order (the best candidate of every accepted step)."""
+        return [s.decision.best for s in self.steps if s.decision.best is not None]
 
     def write(self, out_dir, *, figures: bool = True) -> dict:
         """Write ``report.json``, ``report.md`` and the figures to ``out_dir`` (atomic)."""
         from ._write import write_outputs
         self.files = write_outputs(self, out_dir, figures=figures)
         return self.files
+
+
+def _kernel_signatures() -> int:
+    from machdyn.integrators.fd_kernel import fd_kernel
+    return len(fd_kernel.signatures)
 
 
 def _load(model, recording):
@@ -143,7 +159,50 @@ def _check_periodic(model, f_cycle, recording):
                     "argument), or check the sidecar's speed / cycles_per_rev")
 
 
-def _candidates(hyps, model, mismatch, alignment, sim, exclude=()):
+def _hold_params(effect, params, hold):
+    """Parameters with the ``hold`` entries ``"effect.param": value`` fixed (lo = hi = value)."""
+    if not hold:
+        return params
+    return [dataclasses.replace(p, value=float(hold[f"{effect}.{p.name}"]),
+                                lo=float(hold[f"{effect}.{p.name}"]),
+                                hi=float(hold[f"{effect}.{p.name}"]))
+            if f"{effect}.{p.name}" in hold else p for p in params]
+
+
+def _check_hold(hold, hyps):
+    """``hold`` keys must name a parameter of a hypothesis tried (else one clear error)."""
+    if not hold:
+        return {}
+    from .hypotheses import HYPOTHESES
+    effects = {h.effect for h in hyps}
+    out = {}
+    for key, value in dict(hold).items():
+        effect, _, name = str(key).partition(".")
+        if effect not in HYPOTHESES or not name:
+            raise MachdynInputError(
+                f"hold key '{key}' does not name a hypothesis parameter", field="hold",
+                fix="write 'effect.parameter=value', e.g. 'coulomb_friction.mu=1e-4' "
+                    f"(effects: {', '.join(sorted(HYPOTHESES))})")
+        if effect not in effects:
+            raise MachdynInputError(f"hold key '{key}': effect '{effect}' is not tried",
+                                    field="hold", fix="add it to --effects or drop the hold")
+        try:
+            v = float(value)
+        except (TypeError, ValueError):
+            v = float("nan")
+        if not np.isfinite(v):
+            raise MachdynInputError(f"hold '{key}' = {value!r} is not a finite number (SI)",
+                                    field="hold", fix="give the held value in SI units")
+        out[str(key)] = v
+    return out
+
+
+def _candidates(hyps, model, mismatch, alignment, sim, exclude=(), hold=None):
+    """Candidates (effect, place, parameters, signature), best signature first.
+
+    ``hold`` (``{"effect.param": value}``, SI) fixes parameters the user knows (e.g. a
+    friction's load-proportional coefficient on a device with a constant normal force).
+    """
     out = []
     for h in hyps:
         try:
@@ -162,9 +221,18 @@ def _candidates(hyps, model, mismatch, alignment, sim, exclude=()):
                 sig = float(h.signature(alignment, mismatch, model, sim, w))
             except Exception:  # noqa: BLE001
                 sig = 0.0
-            out.append((h.effect, w, params, sig))
+            out.append((h.effect, w, _hold_params(h.effect, params, hold), sig))
     out.sort(key=lambda c: -c[3])
     return out
+
+
+def _expected_cost(cand):
+    """Relative cost of a candidate's fit: coarse-scan points + least-squares evaluations."""
+    from .hypotheses import HYPOTHESES
+    eff, _w, params, _sig = cand
+    free = [i for i, p in enumerate(params) if p.hi > p.lo]
+    axes = [i for i in getattr(HYPOTHESES.get(eff), "coarse_parameters", ()) if i in free][:2]
+    return 7 ** len(axes) + 20 * len(free)
 
 
 def _run_fits(cands, model, predictor, data, *, jobs, seed, progress):
@@ -181,15 +249,26 @@ def _run_fits(cands, model, predictor, data, *, jobs, seed, progress):
         else:
             import multiprocessing as mp
             ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else None
+            # longest first (a 7 x 7 coarse grid, many free parameters), so that no worker
+            # is left with one long fit at the end
+            order = sorted(range(len(cands)), key=lambda k: -_expected_cost(cands[k]))
             with ProcessPoolExecutor(max_workers=int(jobs), mp_context=ctx) as pool:
-                futs = {pool.submit(fit_candidate, eff, w, params, model, predictor, data,
-                                    signature=sig, seed=seed + k): (eff, w)
-                        for k, (eff, w, params, sig) in enumerate(cands)}
-                for fut in as_completed(futs):
-                    eff, w = futs[fut]
-                    fits.append(fut.result())
-                    bar.set_postfix_str(f"fitted {eff}@{w.label}")
-                    bar.update()
+                futs = {pool.submit(fit_candidate, *cands[k][:3], model, predictor, data,
+                                    signature=cands[k][3], seed=seed + k): cands[k][:2]
+                        for k in order}
+                pending = set(futs)
+                while pending:       # the bar names the candidates being fitted right now
+                    done, pending = wait(pending, timeout=0.5, return_when=FIRST_COMPLETED)
+                    for fut in done:
+                        fits.append(fut.result())
+                        bar.update()
+                    # the pool takes them in submission order; a few more than `jobs`
+                    # already count as running (queued to the workers)
+                    running = [lab for f, lab in futs.items()
+                               if f in pending and f.running()][:int(jobs)]
+                    if running:
+                        bar.set_postfix_str("fitting " + ", ".join(f"{e}@{w.label}"
+                                                                   for e, w in running))
             order = {(e, w): i for i, (e, w, _p, _s) in enumerate(cands)}
             fits.sort(key=lambda f: order[(f.effect, f.where)])
     finally:
@@ -199,7 +278,8 @@ def _run_fits(cands, model, predictor, data, *, jobs, seed, progress):
 
 def diagnose(model, recording, *, channel=None, effects=None, jobs=1, false_alarm_rate=0.01,
              seed=0, out_dir=None, progress=True, band_hz=None, cycles_per_rev=1,
-             max_steps=3, n_boot=None, max_candidates=60, figures=True) -> DiagnosisResult:
+             max_steps=3, n_boot=None, max_candidates=60, figures=True,
+             warm_start=True, validation=None, hold=None) -> DiagnosisResult:
     """Find where a model and a recording differ, name the missing physics, refit, iterate.
 
     Parameters
@@ -238,6 +318,17 @@ def diagnose(model, recording, *, channel=None, effects=None, jobs=1, false_alar
         prunes, the refit decides).
     figures : bool
         Draw figures into ``out_dir``.
+    validation : Recording or path, optional
+        Records without a cycle only: a second recording held out for scoring
+        (``docs/diagnose.md``, "Records without a cycle").
+    warm_start : bool
+        Start every simulation from the base model's (or the previous evaluation's)
+        settled state (default); False: from rest (slower, for comparison).
+    hold : dict, optional
+        ``{"effect.parameter": value}`` (SI): parameters fixed at a known value in every
+        candidate of that effect, e.g. ``{"coulomb_friction.mu": 1e-4}`` for a device whose
+        friction normal force is a constant preload (not the transmitted force). Keys must
+        name a tried hypothesis' parameter.
 
     Returns
     -------
@@ -254,7 +345,15 @@ def diagnose(model, recording, *, channel=None, effects=None, jobs=1, false_alar
     t_start = time.perf_counter()
     alpha = float(false_alarm_rate)
     model, recording = _load(model, recording)
+    if recording.speed_hz is None and recording.tach_channel is None:   # no cycle: stage 3
+        from ._timedomain import diagnose_in_time
+        return diagnose_in_time(model, recording, channel=channel, effects=effects, jobs=jobs,
+                                false_alarm_rate=alpha, seed=seed, out_dir=out_dir,
+                                progress=progress, band_hz=band_hz, validation=validation,
+                                max_steps=max_steps, max_candidates=max_candidates,
+                                figures=figures, hold=hold)
     hyps = get_hypotheses(effects)
+    hold = _check_hold(hold, hyps)
     target = resolve_target(model, recording, channel)
     model = _apply_drives(model, recording)
     f_cycle = _cycle_frequency(recording, float(cycles_per_rev))
@@ -272,32 +371,52 @@ def diagnose(model, recording, *, channel=None, effects=None, jobs=1, false_alar
                          simulated_unit=target.unit, simulated_dof=None)
     predictor = CyclePredictor(target, f_cycle, al.samples_per_cycle, al.max_order,
                                int(al.analysis_orders.min()), float(np.deg2rad(al.offset_deg)),
-                               output_samples=max(2048, 2 * al.samples_per_cycle))
+                               output_samples=max(2048, 2 * al.samples_per_cycle),
+                               warm=bool(warm_start))
+    # warm start: the base model's settled state is where every candidate's runs begin
+    predictor, base_sim = predictor.with_warm_state(model, noise_floor=prepare_fit_data(al).sigma)
     mm = locate_mismatch(al, false_alarm_rate=alpha, seed=seed, n_boot=n_boot)
     steps, current, al_k, mm_k, tried = [], model, al, mm, set()
-    base_pred = predictor.run(current).channel
+    base_pred = base_sim.channel
+    sig0 = _kernel_signatures()
     for k in range(int(max_steps)):
         if not mm_k.significant:
             break
-        sim = predictor.run(current)
-        cands = _candidates(hyps, current, mm_k, al_k, sim, exclude=tried)[:int(max_candidates)]
+        sim = base_sim if k == 0 else predictor.run(current)
+        cands = _candidates(hyps, current, mm_k, al_k, sim, exclude=tried,
+                            hold=hold)[:int(max_candidates)]
         data = prepare_fit_data(al_k)
         fits = _run_fits(cands, current, predictor, data, jobs=jobs, seed=seed + 1000 * k,
                          progress=progress)
-        dec = decide(fits, alpha)
+        dec = decide(fits, alpha, seed=seed + 1000 * k)
         steps.append(DiagnosisStep(k + 1, al_k, mm_k, fits, dec, sim.channel))
         if dec.best is None:
             break
         tried.add((dec.best.effect, dec.best.where))
         current = dec.best.model
-        new_pred = predictor.run(current).channel
-        al_k = dataclasses.replace(al_k, simulated_cycles=new_pred[None, :])
+        # the next step's base: the accepted model, its motion from rest as the warm state
+        # (the candidates' scores start from rest too, see fit_candidate), at the angle
+        # offset re-estimated with it (the alignment's offset was estimated against the
+        # model that lacked the effect, which biases it: 2 deg for the 1-dof friction case)
+        if dec.best.offset_deg is not None:
+            predictor = dataclasses.replace(predictor,
+                                            offset_rad=float(np.deg2rad(dec.best.offset_deg)))
+        predictor, new_sim = predictor.with_warm_state(current, noise_floor=data.sigma)
+        new_pred = new_sim.channel
+        al_k = dataclasses.replace(al_k, simulated_cycles=new_pred[None, :],
+                                   offset_deg=float(np.rad2deg(predictor.offset_rad)))
         mm_k = locate_mismatch(al_k, false_alarm_rate=alpha, seed=seed + k + 1, n_boot=n_boot)
         steps[-1].mismatch_after = mm_k
     result = _assemble(model, recording, target, al, mm, steps, current, alpha)
     result.runtime_s = time.perf_counter() - t_start
     result.base_prediction = base_pred
     result.predictor = predictor
+    result.kernel_signatures = max([_kernel_signatures()] +
+                                   [f.kernel_signatures for s in steps for f in s.fits])
+    if result.kernel_signatures > sig0:
+        import warnings
+        warnings.warn(f"the FD kernel was recompiled during the diagnosis ({sig0} -> "
+                      f"{result.kernel_signatures} signatures)", RuntimeWarning, stacklevel=2)
     if out_dir is not None:
         result.write(out_dir, figures=figures)
     return result
@@ -326,7 +445,8 @@ def _assemble(model, recording, target, al, mm, steps, current, alpha):
             sequence.append({"step": s.step, "effect": b.effect, "where": b.where.to_dict(),
                              "nrmse_after": float(b.nrmse_after),
                              "heldout_nrmse_after": float(b.heldout_nrmse_after),
-                             "bic_delta": float(b.bic_delta), "p_value": float(b.p_value),
+                             "bic_delta": float(b.bic_delta),
+                             "p_value": float(b.p_value if b.p_family is None else b.p_family),
                              "mismatch_after": None if after is None else after.to_dict()})
         last = steps[-1]
         if last.decision.verdict == "ambiguous":

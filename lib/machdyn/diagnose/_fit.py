@@ -2,24 +2,33 @@
 on held-out cycles.
 
 * **Prediction** (:class:`CyclePredictor`): the model is simulated with the compiled FD
-  kernel for ``n_warm`` warm-up cycles plus one settled cycle. The warm-up is adaptive
-  (:meth:`CyclePredictor.settling`): until the cycle-to-cycle change is below a tolerance,
-  at most 40 cycles (paper 1 with Table 1's rod backlash g2 = 60 um changes by 4.3 % after
-  one cycle and 0.47 % after ten: two fixed warm-up cycles left a 1.5 % error and a false
-  alarm on a null recording). The compared history (a coordinate's
+  kernel until its cycle is stationary, and the compared history (a coordinate's
   position/velocity/acceleration, an input's reaction force, an element's force) is cut to
-  the settled cycle, resampled to the alignment's angle grid, band-limited to its orders and
-  shifted by the alignment's angle offset (estimated once, on the base model).
+  that cycle, resampled to the alignment's angle grid, band-limited to its orders and
+  shifted by the alignment's angle offset. From rest this takes long: paper 1 with Table
+  1's rod backlash g2 = 60 um changes by 4.3 % after one cycle and 0.47 % after ten (two
+  fixed warm-up cycles left a 1.5 % error and a false alarm on a null recording).
+  **Warm start** (:meth:`CyclePredictor.run_warm`): the base model is settled from rest
+  once (:meth:`CyclePredictor.with_warm_state`); a run then starts from a settled state
+  (positions and velocities, ``machdyn.models.simulate.SimulationState``; an added dof at
+  its static equilibrium) and simulates cycles until the cycle-to-cycle change is below
+  ``warm_fraction`` (2 %) of the noise floor — 2-6 cycles per evaluation instead of 10-40.
+  A stationary motion that repeats every 2-4 cycles is compared through the mean of its
+  period (what a recording's cycle average shows).
 * **Fit** (:func:`fit_candidate`): the TSA of the *training* cycles (even-numbered recorded
   cycles) is fitted by bounded, scaled least squares (``scipy.optimize.least_squares``,
   ``trf``, ``x_scale="jac"``; log parameters in ``ln``; central-difference Jacobian
   with a fixed 2 % step, :data:`FD_STEP_Z`), after a coarse scan of the
-  hypothesis' main parameter(s) over their bounds (7 values, or a 7 x 7 grid for two) — coarse-to-fine, so a resonance
-  frequency or a clearance is not trapped in a local minimum. The time step is fixed per
-  candidate (stable at its parameter bounds) and the base model is re-simulated at the
-  same step, so discretisation never counts as improvement; so is the warm-up
-  (:meth:`CyclePredictor.settled_for`: the base model and the candidate at its start,
-  then at the coarse optimum, then at the fit settle to within 5 % of the noise floor).
+  hypothesis' main parameter(s) over their bounds (7 values, or a 7 x 7 grid for two,
+  in serpentine order) — coarse-to-fine, so a resonance frequency or a clearance is not
+  trapped in a local minimum. The time step is fixed per candidate (stable at its
+  parameter bounds) and the base model is re-simulated at the same step, so
+  discretisation never counts as improvement. Every evaluation starts from the settled
+  state of the nearest parameter point evaluated before (the first from the base
+  model's). The scored predictions (base model and fitted candidate) are settled to 1 %
+  of the noise floor (:data:`FINAL_FRACTION`); the candidate both from the fit's motion
+  and from rest, because a machine with clearances can have coexisting periodic motions
+  (see ``fit_candidate``, :data:`ATTRACTOR_FRACTION`).
 * **Uncertainty**: the linearised sandwich over cycles, ``Cov(z) = A^-1 (cov_r(g_r)/N) A^-1``
   with ``A = J^T J`` and ``g_r = J^T (R_r - mean R)`` the projection of each training cycle's
   deviation — the cycle-to-cycle scatter itself, whatever the correlation within a cycle
@@ -46,10 +55,10 @@ from scipy.optimize import least_squares
 from machdyn.errors import MachdynInputError
 from machdyn.integrators.decimation import auto_time_step
 from machdyn.integrators.stability import stable_time_step
-from machdyn.models.simulate import SAFETY, simulate
+from machdyn.models.simulate import SAFETY, SimulationState, simulate
 from machdyn.units import dimension_of
 
-from ._align import _resample_cycle, _shift_cycles
+from ._align import _resample_cycle, _shift_cycles, refine_offset
 from ._metrics import effective_sample_size, nrmse
 from .hypotheses import HYPOTHESES
 from .hypotheses.base import CycleSimulation, band_limit
@@ -65,6 +74,8 @@ def _mapping_proxy(d):
 copyreg.pickle(MappingProxyType, lambda m: (_mapping_proxy, (dict(m),)))
 
 N_SIGN_FLIPS = 1999
+#: bound of the per-candidate re-alignment, deg (:func:`fit_candidate`)
+REFIT_OFFSET_DEG = 3.0
 _QUANTITY_WHAT = {"acceleration": "acceleration", "angular_acceleration": "acceleration",
                   "velocity": "velocity", "angular_velocity": "velocity",
                   "length": "position", "angle": "position",
@@ -193,7 +204,10 @@ def resolve_target(model, recording, channel=None) -> Target:
 
 @dataclass(frozen=True)
 class CyclePredictor:
-    """Simulates a model for ``n_warm`` cycles + one settled cycle and maps it onto the grid.
+    """Simulates a model until its cycle is stationary and maps that cycle onto the grid.
+
+    From rest (:meth:`run` with ``n_warm``/adaptive :meth:`settling`) or, faster, from a
+    settled state (:meth:`run_warm`, :attr:`warm_state`).
 
     Attributes
     ----------
@@ -219,6 +233,18 @@ class CyclePredictor:
         and never meets 1e-4).
     output_samples : int
         Model output samples per cycle.
+    warm_state : SimulationState or None
+        A settled state of the base model (:meth:`run_warm`), stamped at the *anchor*
+        ``T - pad`` (``T`` the period, ``pad`` = :data:`PAD_SAMPLES` output samples): runs
+        start there instead of from rest (:meth:`run_warm`). ``run`` uses it when set.
+    warm_fraction : float
+        Settling tolerance of a warm-started evaluation relative to the noise floor
+        (default 0.02; see :meth:`run_warm`).
+    max_warm_cycles : int
+        Most cycles one warm-started evaluation simulates (default 16).
+    warm : bool
+        False: :meth:`run_warm` ignores every state and starts from rest (the cold-start
+        reference of ``benchmarks/diagnose_runtime.py``).
     """
 
     target: Target
@@ -233,11 +259,124 @@ class CyclePredictor:
     max_warm: int = 40
     settle_fraction: float = 0.05
     settle_rel: float = 1e-3
+    warm_state: object = None
+    warm_fraction: float = 0.02
+    max_warm_cycles: int = 16
+    warm: bool = True
 
     @property
     def output_rate_hz(self) -> float:
         """Model output rate, Hz."""
         return self.output_samples * self.cycle_frequency_hz
+
+    @property
+    def anchor_s(self) -> float:
+        """Time at which warm states are stamped, ``T - pad`` [s] (cycle 1 starts at T)."""
+        return 1.0 / self.cycle_frequency_hz - PAD_SAMPLES / self.output_rate_hz
+
+    def _chunk(self, model, state, n_cycles, dt_s, stability):
+        """Simulate ``n_cycles`` whole cycles from ``state`` (None: from rest at t = 0).
+
+        Returns the run, the indices of its whole cycles and the state ``pad`` before the
+        end of the last one, stamped at :attr:`anchor_s` (so the next chunk's cycle 1
+        continues it).
+        """
+        period, pad = 1.0 / self.cycle_frequency_hz, PAD_SAMPLES / self.output_rate_hz
+        first = 0 if state is None else 1
+        t_state = (first + n_cycles) * period - pad
+        res = simulate(model, (first + n_cycles) * period + pad, dt_s=dt_s,
+                       output_rate_hz=self.output_rate_hz, stability=stability,
+                       initial_state=None if state is None else state.at_time(self.anchor_s),
+                       state_times_s=[t_state])
+        end = res.info["states"][0].at_time(self.anchor_s)
+        return res, range(first, first + n_cycles), end
+
+    def run_warm(self, model, state=None, *, dt_s=None, stability=None, noise_floor=None,
+                 fraction=None, max_cycles=None):
+        """The settled cycle of ``model`` started from a (settled) state, and its end state.
+
+        Starts from ``state`` (default :attr:`warm_state`; None: from rest, the first
+        ``min_warm - 1`` cycles discarded) and simulates whole cycles (two, then one at a
+        time) until the cycle-to-cycle change of the compared channel (analysis orders) is
+        below the tolerance ``fraction x noise_floor`` (default :attr:`warm_fraction`; no
+        noise floor: ``settle_rel x`` the cycle's RMS). The change is tested for a
+        period of P = 1, 2, 3 and 4 cycles (cycle k against cycle k - P): a model whose
+        stationary motion repeats every P cycles (paper 1 without guide friction has a
+        period-3 component of 0.02 %; with a 10 N seal friction on y3 it repeats every 4
+        cycles, consecutive cycles 8 % apart) is compared through the mean of its last P
+        cycles (for P = 4 the mean of 2 is within 0.003 % of the RMS) — what the cycle
+        average of a recording of that machine shows, and continuous in the parameters
+        across a period doubling (one branch is not: which one depends on the history). With
+        two successive changes ``d_{k-1}, d_k`` the remainder is estimated as
+        ``d_k r / (1 - r)``, ``r = d_k / d_{k-1}`` (geometric convergence) and must be
+        below the tolerance too, unless ``d_k`` is below a quarter of it (the change
+        then sits at the level of a non-decaying sub-cycle wobble). At most
+        ``max_cycles`` (default :attr:`max_warm_cycles`; from rest :attr:`max_warm`)
+        cycles; then the P with the smallest change is used.
+
+        Parameters
+        ----------
+        model : Model
+        state : SimulationState, optional
+            Stamped at :attr:`anchor_s` (as returned); dofs it lacks start at their static
+            equilibrium (:meth:`SimulationState.for_model`).
+        dt_s : float, optional
+        stability : StabilityLimit, optional
+        noise_floor : float, optional
+            RMS TSA noise floor, channel unit.
+        fraction : float, optional
+        max_cycles : int, optional
+
+        Returns
+        -------
+        (CycleSimulation, SimulationState)
+            The settled (period-averaged) cycle, ``.cycles_simulated`` and ``.period``
+            set on it, and the end state (for the next warm start).
+        """
+        off = self.offset_rad
+        state = self.warm_state if state is None else state
+        if not self.warm:
+            state = None
+        cold = state is None
+        frac = self.warm_fraction if fraction is None else fraction
+        cap = int(max_cycles if max_cycles is not None else
+                  (self.max_warm if cold else self.max_warm_cycles))
+        sims, chans, total = [], [], 0
+        cap = max(cap, 2)
+        skip = max(self.min_warm - 1, 0) if cold else 0
+        best = None
+        while True:
+            n = skip + 2 if total == 0 else 1
+            res, idx, state = self._chunk(model, state, n, dt_s, stability)
+            for k in idx:
+                if total >= skip:
+                    sim = self._cycle(res, k, off)
+                    sims.append(sim)
+                    chans.append(band_limit(sim.channel, self.max_order, self.min_order))
+                total += 1
+            sims, chans = sims[-8:], chans[-8:]
+            if len(chans) >= 2:
+                tol = (frac * noise_floor if noise_floor else
+                       self.settle_rel * np.sqrt(np.mean(chans[-1] ** 2)))
+                best = _period_settled(chans, tol)
+                if best[2] or total - skip >= cap:
+                    break
+            elif total - skip >= cap:
+                break
+        period = best[0] if best is not None else 1
+        out = sims[-1]
+        if period > 1:
+            out.channel = np.mean([s.channel for s in sims[-period:]], axis=0)
+        out.cycles_simulated = total
+        out.period = period
+        return out, state
+
+    def with_warm_state(self, model, *, dt_s=None, stability=None, noise_floor=None):
+        """This predictor with :attr:`warm_state` = ``model``'s settled state (from rest)."""
+        sim, st = dataclasses.replace(self, warm_state=None).run_warm(
+            model, None, dt_s=dt_s, stability=stability, noise_floor=noise_floor,
+            fraction=self.settle_fraction if noise_floor else None)
+        return dataclasses.replace(self, warm_state=st), sim
 
     def time_step(self, models) -> tuple:
         """(dt, StabilityLimit) stable for every model of ``models`` (the smallest limit)."""
@@ -320,8 +459,9 @@ class CyclePredictor:
     def run(self, model, *, dt_s=None, stability=None, offset_rad=None) -> CycleSimulation:
         """Simulate and return the settled cycle (``.channel`` on the angle grid).
 
-        With ``n_warm=None`` the warm-up is adaptive (:meth:`settling`, relative
-        tolerance); otherwise ``n_warm`` warm-up cycles are simulated.
+        With ``n_warm=None`` the warm-up is adaptive: from :attr:`warm_state` when set
+        (:meth:`run_warm`), else from rest (:meth:`settling`, relative tolerance);
+        otherwise ``n_warm`` warm-up cycles are simulated from rest.
 
         Parameters
         ----------
@@ -333,6 +473,9 @@ class CyclePredictor:
             Override of :attr:`offset_rad` (0 for the un-aligned base cycle).
         """
         off = self.offset_rad if offset_rad is None else offset_rad
+        if self.n_warm is None and self.warm_state is not None:
+            return dataclasses.replace(self, offset_rad=off).run_warm(
+                model, dt_s=dt_s, stability=stability)[0]
         if self.n_warm is None:
             sim = dataclasses.replace(self, offset_rad=off).settling(
                 model, dt_s=dt_s, stability=stability)[1]
@@ -341,6 +484,45 @@ class CyclePredictor:
         return self._cycle(res, self.n_warm, off)
 
 
+#: Settling tolerance (x noise floor) of the scored predictions of a fit (the base model and
+#: the fitted candidate): their remaining transient adds < 0.01 % to the residual variance.
+FINAL_FRACTION = 0.01
+
+#: A fitted candidate whose settled motion from rest differs from the warm-started fit's by
+#: more than this fraction of the noise floor (RMS) is refitted from the motion from rest.
+ATTRACTOR_FRACTION = 0.1
+
+#: Output samples simulated past a cycle's end (and before a warm start's first cycle):
+#: the FIR stage of the output decimation feels ~10 samples at each edge of a run.
+PAD_SAMPLES = 24
+
+
+def _period_settled(chans, tol):
+    """(P, change, converged) of the last cycles (see :meth:`CyclePredictor.run_warm`).
+
+    The smallest P that passes, unless 2P also passes with less than a quarter of its
+    change (a period-4 motion also passes the period-2 test, its pairs' means differ).
+    """
+    best, passed = None, {}
+    for period in (1, 2, 3, 4):
+        if len(chans) < period + 1:
+            break
+        d = float(np.sqrt(np.mean((chans[-1] - chans[-1 - period]) ** 2)))
+        ok = d <= tol
+        if ok and d > 0.25 * tol and len(chans) >= period + 2:
+            d_prev = float(np.sqrt(np.mean((chans[-2] - chans[-2 - period]) ** 2)))
+            r = min(d / d_prev, 0.95) if d_prev > 0 else 0.0
+            ok = d * r / (1.0 - r) <= tol
+        if ok:
+            passed[period] = d
+        if best is None or d < best[1]:
+            best = (period, d, False)
+    if not passed:
+        return best
+    period = min(passed)
+    if period == 2 and 4 in passed and passed[4] < 0.25 * passed[2]:
+        period = 4
+    return period, passed[period], True
 @dataclass
 class FitData:
     """Training / held-out data of one alignment (all on the angle grid, analysis band).
@@ -406,6 +588,7 @@ class CandidateFit:
     heldout_nrmse_after: float = float("nan")
     bic_delta: float = float("inf")
     p_value: float = 1.0
+    p_family: float | None = None                   # max-T adjusted over the step (decide)
     n_eff: float = float("nan")
     n_params: int = 0
     signature: float = 0.0
@@ -417,6 +600,11 @@ class CandidateFit:
     description: str = ""
     nfev: int = 0
     runtime_s: float = 0.0
+    cycles_simulated: int = 0
+    kernel_signatures: int = 0
+    restarts: int = 0                               # fits repeated on the motion from rest
+    offset_deg: float | None = None                 # angle offset re-estimated for the fit
+    base_offset_deg: float | None = None            # ... and for the base model
     error: str | None = None
 
     @property
@@ -429,8 +617,20 @@ class CandidateFit:
         """Held-out better than the base model (p below the level is checked by the decision)."""
         return self.error is None and self.heldout_nrmse_after < self.heldout_nrmse_before
 
+    def _significance(self, fin) -> dict:
+        n = 0 if self.improvement is None else self.improvement.size
+        method = (f"sign-flip over {n} held-out cycles of the per-cycle improvement, "
+                  f"B={N_SIGN_FLIPS}")
+        if self.p_family is None:
+            return {"p_value": float(self.p_value), "method": method, "n_eff": fin(self.n_eff)}
+        return {"p_value": float(self.p_family),
+                "method": f"family-wise (max-T over the step's candidates, same sign flips of "
+                          f"the {n} held-out cycles); this candidate alone: p = "
+                          f"{self.p_value:.3g} ({method})", "n_eff": fin(self.n_eff)}
+
     def to_report(self) -> dict:
-        """The schema's ``candidate`` object."""
+        """The schema's ``candidate`` object (``significance.p_value``: the family-wise p the
+        decision uses when computed, :func:`machdyn.diagnose._decide.family_wise_p`)."""
         fin = lambda v: float(v) if np.isfinite(v) else None  # noqa: E731
         return {"effect": self.effect, "where": self.where.to_dict(),
                 "params": {k: {kk: vv for kk, vv in v.items() if kk in ("value", "std", "unit", "source")}
@@ -440,13 +640,13 @@ class CandidateFit:
                 "heldout_nrmse_before": fin(self.heldout_nrmse_before),
                 "heldout_nrmse_after": fin(self.heldout_nrmse_after),
                 "bic_delta": float(self.bic_delta) if np.isfinite(self.bic_delta) else 1e300,
-                "significance": {"p_value": float(self.p_value),
-                                 "method": f"sign-flip over {0 if self.improvement is None else self.improvement.size} "
-                                           f"held-out cycles of the per-cycle improvement, B={N_SIGN_FLIPS}",
-                                 "n_eff": fin(self.n_eff)},
+                "significance": self._significance(fin),
                 "signature": float(self.signature), "n_params": int(self.n_params),
                 "description": self.description, "error": self.error,
-                "fit": {"nfev": int(self.nfev), "runtime_s": float(self.runtime_s)}}
+                "fit": {"nfev": int(self.nfev), "runtime_s": float(self.runtime_s),
+                        "cycles_simulated": int(self.cycles_simulated),
+                        "restarts_from_rest": int(self.restarts),
+                        "offset_deg": self.offset_deg, "base_offset_deg": self.base_offset_deg}}
 
 
 def _to_z(p, v):
@@ -469,42 +669,78 @@ def _corners(params, free):
 
 #: A candidate's time step may be at most this much smaller than the base model's: bounds
 #: that would need a smaller step (a very stiff contact, a huge film damping) are narrowed
-#: toward the initial value (simulating 10x longer per evaluation is not worth it).
-MIN_DT_RATIO = 0.25
+#: toward the initial value (bisection, :data:`BOUND_BISECTIONS`). 0.1: paper 1's cam-roller
+#: squeeze film at 8x its damping (a more viscous oil) needs 0.2x the base step; 0.25 cut
+#: the fit's bound to 6x and the film was named as friction elsewhere.
+MIN_DT_RATIO = 0.1
+#: bisections of an unstable bound toward the start (2^-6 of the range in the fitted coordinate)
+BOUND_BISECTIONS = 6
 
 
 def _stable_bounds(hyp, model, where, params, free, predictor):
     """Narrow the bounds so every corner keeps dt >= MIN_DT_RATIO x the base model's dt."""
     import dataclasses as dc
-    dt_base, _ = predictor.time_step([model])
+    memo = {}
+
+    def lim_of(vals):
+        """Stability limit of the candidate at ``vals`` (None: the base model), memoised."""
+        key = None if vals is None else tuple(sorted(vals.items()))
+        if key not in memo:
+            try:
+                edited = model if vals is None else hyp.apply(model, where, vals)
+                memo[key] = stable_time_step(edited)
+            except (MachdynInputError, ValueError):
+                memo[key] = None
+        return memo[key]
+
+    def step(*vals_list):
+        lims = [lim for lim in (lim_of(v) for v in (None,) + vals_list) if lim is not None]
+        lim = min(lims, key=lambda x: x.dt_max_s)
+        return auto_time_step(lim.dt_max_s, predictor.output_rate_hz, SAFETY), lim
+
+    dt_base, _ = step()
     params = list(params)
     for _ in range(8):
         lo_v, hi_v = _corners(params, free)
-        models, bad = [model], []
-        for side, vals in (("lo", lo_v), ("hi", hi_v), ("init", {p.name: p.value for p in params})):
-            try:
-                models.append(hyp.apply(model, where, vals))
-            except (MachdynInputError, ValueError):
-                continue
-        dt, lim = predictor.time_step(models)
+        dt, lim = step(lo_v, hi_v, {p.name: p.value for p in params})
         if dt >= MIN_DT_RATIO * dt_base:
             return params, dt, lim
         # find the offending side by checking each corner alone, and halve it toward the start
+        bad = []
         for side, vals in (("lo", lo_v), ("hi", hi_v)):
-            try:
-                d, _ = predictor.time_step([model, hyp.apply(model, where, vals)])
-            except (MachdynInputError, ValueError):
-                d = 0.0
+            d = step(vals)[0] if lim_of(vals) is not None else 0.0
             if d < MIN_DT_RATIO * dt_base:
                 bad.append(side)
-        for i in free:
-            p = params[i]
-            if "hi" in bad:
-                hi = np.sqrt(p.hi * p.value) if p.log else 0.5 * (p.hi + p.value)
-                params[i] = p = dc.replace(p, hi=max(hi, p.value))
-            if "lo" in bad:
-                lo = np.sqrt(p.lo * p.value) if p.log else 0.5 * (p.lo + p.value)
-                params[i] = dc.replace(p, lo=min(lo, p.value))
+        # bisect the offending side between the start (t = 0) and its bound (t = 1), in the
+        # fitted coordinate (ln for log parameters), for the largest stable fraction: halving
+        # toward the start undershoots by up to the square root of the range (paper 1's film
+        # damping: 1000 -> 31.6 -> 5.6, below the 8x of a thicker oil, while 10x is stable)
+        for side in bad:
+            def corner(t):
+                v = {pp.name: pp.value for pp in params}
+                for i in free:
+                    pp = params[i]
+                    b = pp.hi if side == "hi" else pp.lo
+                    v[pp.name] = (float(np.exp(np.log(pp.value) + t * (np.log(b) - np.log(pp.value))))
+                                  if pp.log else pp.value + t * (b - pp.value))
+                return v
+
+            def ok(t):
+                v = corner(t)
+                return lim_of(v) is not None and step(v)[0] >= MIN_DT_RATIO * dt_base
+
+            t_ok, t_bad = 0.0, 1.0
+            for _ in range(BOUND_BISECTIONS):
+                t_mid = 0.5 * (t_ok + t_bad)
+                if ok(t_mid):
+                    t_ok = t_mid
+                else:
+                    t_bad = t_mid
+            v = corner(t_ok)
+            for i in free:
+                pp = params[i]
+                params[i] = (dc.replace(pp, hi=max(v[pp.name], pp.value)) if side == "hi"
+                             else dc.replace(pp, lo=min(v[pp.name], pp.value)))
     return params, dt, lim
 
 
@@ -537,8 +773,33 @@ def _sign_flip_p(d, rng, n_flips=N_SIGN_FLIPS):
     return float((1 + np.count_nonzero(null >= obs - 1e-15 * abs(obs))) / (n_flips + 1))
 
 
+def _whitened_cycle_errors(data, base, cand):
+    """Per held-out cycle ``sum_k w_k |H_rk - P_k|^2 / sum_k w_k`` for the base and candidate.
+
+    ``w_k = 1 / var_r(T_rk)``: inverse scatter of the training cycles' spectra at order
+    ``k`` (analysis orders): the generalised-least-squares (coloured-noise) error, the same
+    whitening the locate step uses; the weights come from the training cycles, so the
+    held-out test stays independent of them. Units: the channel's, squared (Parseval).
+    """
+    orders = np.arange(data.min_order, data.max_order + 1)
+    t_spec = np.fft.rfft(data.train_cycles, axis=-1)[:, orders]
+    var = np.var(t_spec, axis=0, ddof=1).real
+    w = 1.0 / np.maximum(var, 1e-12 * max(float(var.max()), 1e-300))
+    h = np.fft.rfft(data.heldout_cycles, axis=-1)[:, orders]
+    m = data.heldout_cycles.shape[-1]
+    scale = 2.0 / m ** 2                  # |X_k|^2 -> mean-square contribution of order k
+
+    def err(pred):
+        p = np.fft.rfft(np.asarray(pred, float))[orders]
+        return scale * (np.abs(h - p) ** 2 @ w) / w.sum() * w.size
+
+    return err(base), err(cand)
+
+
 def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data: FitData, *,
-                  signature=0.0, seed=0, max_nfev=40, n_coarse=7, describe_sim=None) -> CandidateFit:
+                  signature=0.0, seed=0, max_nfev=40, n_coarse=7, describe_sim=None,
+                  refit_offset_deg=REFIT_OFFSET_DEG, coarse_levels=2,
+                  whiten_heldout=True) -> CandidateFit:
     """Fit one candidate and score it (see the module docstring).
 
     Parameters
@@ -560,6 +821,23 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
         Least-squares evaluations per free parameter.
     n_coarse : int
         Values of the coarse scan.
+    whiten_heldout : bool
+        True (default): the per-cycle held-out errors of the significance test (and of the
+        tie test) weight each order by ``1 / var_k``, the scatter of the *training* cycles'
+        spectra at that order (:func:`_whitened_cycle_errors`; white noise: the plain mean
+        square up to a constant). A strong non-synchronous component then does not swamp
+        the per-cycle improvement (a 4x sine at 147.3 Hz left p = 0.03 for a 66 %
+        held-out improvement); False: plain mean squares.
+    coarse_levels : int
+        2 (default): a one-parameter coarse scan is followed by a second one of
+        ``n_coarse - 2`` values between the best value's neighbours; 1: one scan.
+    refit_offset_deg : float or None
+        Every prediction (base model, each evaluation, the fitted candidate) is re-aligned
+        to the training TSA within +- this bound (:func:`refine_offset`, the alignment's
+        own estimator): the alignment's offset was estimated against the base model, which
+        a missing effect biases (0.3-1.4 deg in the concealed-effect suite, 16 deg of phase
+        at order 34 for the 283 Hz tool). A nuisance parameter of base and candidate alike,
+        so it adds nothing to the parameter difference. None: the alignment's offset.
 
     Returns
     -------
@@ -570,33 +848,37 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
     t_start = time.perf_counter()
     hyp = HYPOTHESES[effect]
     out = CandidateFit(effect, where, signature=float(signature))
+    fit_orders = np.arange(data.min_order, data.max_order + 1)
+
+    def realign(cycle, record=None):
+        if not refit_offset_deg:
+            return cycle
+        shift = refine_offset(data.train_tsa, cycle, fit_orders, float(refit_offset_deg))
+        if record is not None:      # reported: the alignment's offset + this re-estimate
+            setattr(out, record, float(np.rad2deg(predictor.offset_rad + shift)))
+        return _shift_cycles(cycle[None, :], shift)[0]
+
     free = [i for i, p in enumerate(params) if p.hi > p.lo]
     out.n_params = len(free)
     fixed = {p.name: p.value for p in params}
-    nfev = [0]
+    nfev, cycles = [0], [0]
     try:
         params, dt, lim = _stable_bounds(hyp, model, where, params, free, predictor)
         fixed = {p.name: p.value for p in params}
-        # a fixed warm-up count per fit stage (an adaptive one per evaluation would make the
-        # residual jump): the coarse scan uses what the base model and the candidate at its
-        # initial value need to settle to 5 % of the noise floor; the refinement adds what
-        # the coarse optimum needs, the final scores what the fitted candidate needs. (Not
-        # the bound corners: an extreme corner - a nearly undamped mode - can need the cap
-        # of 40 cycles and made a diagnosis 5x slower.)
-        settle_models = [model]
-        try:
-            settle_models.append(hyp.apply(model, where, fixed))
-        except (MachdynInputError, ValueError):
-            pass
-        predictor = predictor.settled_for(settle_models, dt_s=dt, stability=lim,
-                                          noise_floor=data.sigma)
-
-        def settle_more(m):
-            k = predictor.settling(m, dt_s=dt, stability=lim, noise_floor=data.sigma)[0]
-            return dataclasses.replace(predictor, n_warm=max(predictor.n_warm, k))
-
-        base = predictor.run(model, dt_s=dt, stability=lim).channel
+        sigma = data.sigma
+        # warm starts (CyclePredictor.run_warm): the base model from the predictor's warm
+        # state (its settled state; from rest when there is none), re-settled at this
+        # candidate's step; every evaluation from the settled state of the nearest point
+        # evaluated before (fitted coordinates z; the first from the base model's), settled
+        # again to warm_fraction x the noise floor - 2-6 cycles instead of 10-40 from rest
+        base_sim, base_state = predictor.run_warm(model, dt_s=dt, stability=lim,
+                                                  noise_floor=sigma, fraction=FINAL_FRACTION,
+                                                  max_cycles=predictor.max_warm)
+        cycles[0] += base_sim.cycles_simulated
+        base = realign(base_sim.channel, "base_offset_deg")
         y_tr = data.band(data.train_tsa)
+        chain = {"state": base_state}
+        states, channels = {}, {}
 
         def values(z):
             v = dict(fixed)
@@ -604,22 +886,35 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
                 v[params[i].name] = float(np.clip(_from_z(params[i], zi), params[i].lo, params[i].hi))
             return v
 
+        def nearest_state(z):
+            """Settled state of the point evaluated so far nearest to z (the base model's)."""
+            if not states:
+                return chain["state"]
+            pts = np.array(list(states))
+            return states[tuple(pts[int(np.argmin(np.sum((pts - z) ** 2, axis=1)))])]
+
         def predict(z):
             nfev[0] += 1
-            return predictor.run(hyp.apply(model, where, values(z)), dt_s=dt, stability=lim).channel
+            z = np.asarray(z, float)
+            sim, st = predictor.run_warm(hyp.apply(model, where, values(z)), nearest_state(z),
+                                         dt_s=dt, stability=lim, noise_floor=sigma)
+            cycles[0] += sim.cycles_simulated
+            states[tuple(z)] = st
+            channels[tuple(z)] = sim.channel
+            return realign(sim.channel)
 
         big = None
 
         def resid(z):
             nonlocal big
             try:
-                r = (y_tr - data.band(predict(z))) / data.sigma
+                r = (y_tr - data.band(predict(z))) / sigma
             except (MachdynInputError, ValueError, FloatingPointError):
                 r = None
             if r is None or not np.all(np.isfinite(r)):
                 if big is None:
                     big = np.full(y_tr.size, 10.0 * np.sqrt(np.mean(((y_tr - data.band(base)) /
-                                                                      data.sigma) ** 2)) + 10.0)
+                                                                      sigma) ** 2)) + 10.0)
                 return big
             return r
 
@@ -632,30 +927,84 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
             if axes and n_coarse > 1:
                 grids = [np.linspace(zlo[j], zhi[j], n_coarse)
                          for a, j in enumerate(axes)]
-                for point in np.array(np.meshgrid(*grids, indexing="ij")).reshape(len(axes), -1).T:
+                pts = np.array(np.meshgrid(*grids, indexing="ij")).reshape(len(axes), -1).T
+                if len(axes) == 2:      # serpentine order: each point next to the previous
+                    pts = pts.reshape(n_coarse, n_coarse, 2)
+                    pts[1::2] = pts[1::2, ::-1]
+                    pts = pts.reshape(-1, 2)
+                for point in pts:
                     z = z0.copy()
                     z[axes] = point
                     c = float(np.sum(resid(z) ** 2))
                     if c < best_c:
                         best_z, best_c = z, c
+                if len(axes) == 1 and coarse_levels > 1:
+                    # a second, finer scan between the best point's neighbours: the cost of
+                    # a ringing mismatch oscillates with the natural frequency (the phase
+                    # wraps after a few periods), so a grid step of 0.46 in ln k (7 values
+                    # over 0.25-4) leaves the LSQ in the wrong valley (paper 1's lever at
+                    # 0.75 k2: stuck at the grid value 0.63)
+                    j, step = axes[0], (zhi[axes[0]] - zlo[axes[0]]) / (n_coarse - 1)
+                    for zj in np.linspace(max(best_z[j] - step, zlo[j]),
+                                          min(best_z[j] + step, zhi[j]), n_coarse)[1:-1]:
+                        z = best_z.copy()
+                        z[j] = zj
+                        c = float(np.sum(resid(z) ** 2))
+                        if c < best_c:
+                            best_z, best_c = z, c
             start = np.clip(best_z, zlo + 1e-9 * (zhi - zlo), zhi - 1e-9 * (zhi - zlo))
-            try:
-                predictor = settle_more(hyp.apply(model, where, values(start)))
-            except (MachdynInputError, ValueError, FloatingPointError):
-                pass
             ls = least_squares(resid, start, bounds=(zlo, zhi), x_scale="jac",
                                jac=lambda z: _central_jacobian(resid, z, zlo, zhi),
                                method="trf", max_nfev=max_nfev * len(free), xtol=1e-6, ftol=1e-8)
             z_hat, jac = ls.x, ls.jac
         else:
             z_hat, jac = np.zeros(0), np.zeros((y_tr.size, 0))
-        vals = values(z_hat)
-        out.model = hyp.apply(model, where, vals)
-        predictor = settle_more(out.model)
-        base = predictor.run(model, dt_s=dt, stability=lim).channel
-        cand = predictor.run(out.model, dt_s=dt, stability=lim)
-        s_c = cand.channel
-        # uncertainty: sandwich over training cycles
+        # the scored prediction. A machine with clearances can have coexisting periodic
+        # motions (paper 1 with twice the cam-roller clearance: two, 2.9 % of the RMS apart,
+        # one reached from rest, one from the base model's settled motion); the
+        # warm-started fit follows the one it started on. The fitted candidate is settled
+        # (FINAL_FRACTION of the noise floor) both from the fit's motion and from rest, as
+        # the machine - and every synthetic recording - started; when they differ by more
+        # than ATTRACTOR_FRACTION of the noise floor the one closer to the *training*
+        # cycles is scored (which motion the machine is on is a discrete nuisance, chosen on
+        # training cycles like the parameters, scored on held-out ones), and if that is the
+        # motion from rest the fit is first repeated, continued from it.
+        cold = dataclasses.replace(predictor, warm_state=None)
+
+        def train_rss(sim):
+            return float(np.sum((y_tr - data.band(realign(sim.channel))) ** 2))
+
+        for attempt in range(2):
+            vals = values(z_hat)
+            out.model = hyp.apply(model, where, vals)
+            key = tuple(np.asarray(z_hat, float))
+            c_rest, st_rest = cold.run_warm(out.model, None, dt_s=dt, stability=lim,
+                                            noise_floor=sigma, fraction=FINAL_FRACTION)
+            cycles[0] += c_rest.cycles_simulated
+            cand = c_rest
+            if not free:
+                break
+            c_fit, _ = predictor.run_warm(out.model, nearest_state(np.asarray(z_hat, float)),
+                                          dt_s=dt, stability=lim, noise_floor=sigma,
+                                          fraction=FINAL_FRACTION, max_cycles=predictor.max_warm)
+            cycles[0] += c_fit.cycles_simulated
+            gap = np.sqrt(np.mean(data.band(c_rest.channel - c_fit.channel) ** 2)) / sigma
+            if gap <= ATTRACTOR_FRACTION:
+                break
+            if train_rss(c_fit) <= train_rss(c_rest):
+                cand = c_fit
+                break
+            if attempt == 1:
+                break
+            out.restarts += 1
+            states.clear()
+            channels.clear()
+            states[key] = st_rest
+            ls = least_squares(resid, z_hat, bounds=(zlo, zhi), x_scale="jac",
+                               jac=lambda z: _central_jacobian(resid, z, zlo, zhi),
+                               method="trf", max_nfev=max_nfev * len(free), xtol=1e-6, ftol=1e-8)
+            z_hat, jac = ls.x, ls.jac
+        s_c = realign(cand.channel, "offset_deg")
         dev = data.band(data.train_cycles - data.train_tsa) / data.sigma     # (N, M)
         std_z = np.full(len(free), np.nan)
         if free:
@@ -686,15 +1035,21 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
         out.n_eff = data.n_eff
         out.bic_delta = data.n_eff * np.log(max(rss_c, 1e-300) / max(rss_b, 1e-300)) + \
             out.n_params * np.log(data.n_eff)
-        ho = data.band(data.heldout_cycles)
-        e_b = np.mean((ho - data.band(base)) ** 2, axis=1)
-        e_c = np.mean((ho - data.band(s_c)) ** 2, axis=1)
+        if whiten_heldout:
+            e_b, e_c = _whitened_cycle_errors(data, base, s_c)
+        else:
+            ho = data.band(data.heldout_cycles)
+            e_b = np.mean((ho - data.band(base)) ** 2, axis=1)
+            e_c = np.mean((ho - data.band(s_c)) ** 2, axis=1)
         out.improvement, out.heldout_sq_error = e_b - e_c, e_c
         out.p_value = _sign_flip_p(out.improvement, np.random.default_rng(seed))
         out.description = hyp.describe(where, vals, cand)
     except Exception as exc:  # noqa: BLE001 - a candidate that cannot run is reported, not fatal
         out.error = f"{type(exc).__name__}: {exc}"
     out.nfev, out.runtime_s = nfev[0], time.perf_counter() - t_start
+    out.cycles_simulated = cycles[0]
+    from machdyn.integrators.fd_kernel import fd_kernel
+    out.kernel_signatures = len(fd_kernel.signatures)
     return out
 
 

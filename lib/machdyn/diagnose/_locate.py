@@ -187,6 +187,19 @@ class Mismatch:
     extra: dict = field(default_factory=dict)
 
     @property
+    def excess_peaks(self) -> tuple:
+        """Narrow bands where the recording has significantly *more* content than the model.
+
+        Each a :class:`Band` around one run of orders whose studentised excess amplitude
+        ``(|mean R_k| - |S_k|) / sd_k`` exceeds its family-wise threshold (see
+        :func:`_excess_peaks`), strongest first. A component the model lacks altogether
+        (a resonance, a line) shows here even when a larger mismatch elsewhere (a shifted
+        existing mode) makes the located band span the whole spectrum. Empty without a cycle
+        or without a significant mismatch.
+        """
+        return tuple(self.extra.get("excess_peaks", ()))
+
+    @property
     def significant(self) -> bool:
         """True when at least one window or band is reported."""
         return bool(self.windows or self.bands)
@@ -463,6 +476,8 @@ def _locate_cycles(al: CycleAlignment, alpha: float, n_boot: int, seed: int,
                           float(best[i0:i1].max()), float(orders[ipk] * f0)))
     bands.sort(key=lambda b: -b.peak_z)
 
+    peaks = _excess_peaks(x_spec, s_mean, orders, eps, alpha, f0) if (windows or bands) else ()
+
     per_angle = al.noise_floor
     noise = NoiseFloor("cycle-to-cycle scatter of the recorded (and model) cycles; null by "
                        "sign flips of whole cycles", per_angle,
@@ -471,7 +486,53 @@ def _locate_cycles(al: CycleAlignment, alpha: float, n_boot: int, seed: int,
     return Mismatch(tuple(windows), tuple(bands), alpha, thresholds, observed, p_value, noise,
                     z_angle=z_angle, z_band=z_band, angle_deg=al.angle_deg, orders=orders,
                     n_cycles=n, n_boot=n_boot, resampling="sign-flip",
-                    cycle_frequency_hz=al.cycle_frequency_hz, offset_deg=al.offset_deg)
+                    cycle_frequency_hz=al.cycle_frequency_hz, offset_deg=al.offset_deg,
+                    extra={"excess_peaks": peaks})
+
+
+def _excess_peaks(x_spec, s_mean, orders, eps, alpha, f0, max_peaks: int = 3,
+                  half_width: int = 2):
+    """Orders where the recording's amplitude exceeds the model's (a component it lacks).
+
+    Statistic per order ``k``: ``z_k = (|mean_r R_r,k| - |S_k|) / sd_k`` (``R_r = S + x_r``
+    the recorded cycle spectra, ``sd_k`` their standard error). A mode or line the model
+    lacks *adds* response, so ``z_k`` is large and positive at its frequency; a shifted
+    existing mode gives an excess on one side and a deficit on the other, a mismatch of
+    phase only gives none. Threshold: the ``1 - alpha`` quantile of ``max_k z_k`` under the
+    same sign flips of whole cycles as the locate step (family-wise over the orders). Each
+    run of significant orders is one peak at its largest ``z``; at most ``max_peaks``
+    (strongest first), each reported as orders ``peak +- half_width`` (a resonance with
+    ``zeta <= 5 %`` at order ``>= 10`` is narrower).
+
+    Only proposes places (``unmodelled_mode``) once a mismatch is located; it is not a
+    family of the joint threshold, so it does not change the false-alarm rate. (A model with
+    run-to-run scatter: its scatter is not added to ``sd_k`` here, so peaks are proposed a
+    little more liberally; the refit decides.)
+    """
+    n = x_spec.shape[0]
+    s_k = np.fft.rfft(s_mean)[orders]
+
+    def z_of(mean_x, var_x):
+        return (np.abs(s_k + mean_x) - np.abs(s_k)) / np.sqrt(np.maximum(var_x, 1e-300))
+    mean = x_spec.mean(axis=0)
+    var = np.sum(np.abs(x_spec - mean) ** 2, axis=0) / (n * (n - 1.0))
+    z = z_of(mean, var)
+    x_sq = np.sum(np.abs(x_spec) ** 2, axis=0)
+    mx = np.empty(eps.shape[0])
+    for j in range(0, eps.shape[0], 256):
+        m_r = eps[j:j + 256] @ x_spec / n
+        v_r = (x_sq - n * np.abs(m_r) ** 2) / (n * (n - 1.0))
+        mx[j:j + 256] = z_of(m_r, v_r).max(axis=1)
+    thr = float(np.quantile(mx, 1.0 - alpha))
+    out = []
+    for i0, i1 in _runs(z > thr, False, 1):
+        ipk = i0 + int(np.argmax(z[i0:i1]))
+        k = int(orders[ipk])
+        lo, hi = max(k - half_width, int(orders[0])), min(k + half_width, int(orders[-1]))
+        out.append(Band(float(max(lo - 0.5, 0.0) * f0), float((hi + 0.5) * f0), lo, hi,
+                        float(z[ipk]), float(k * f0)))
+    out.sort(key=lambda b: -b.peak_z)
+    return tuple(out[:max_peaks])
 
 
 # ------------------------------------------------------------------------------------

@@ -11,6 +11,12 @@ import numpy as np
 __all__ = ["write_outputs", "engineer_summary"]
 
 
+def _p(fit):
+    """The p-value the report states: family-wise (max-T over the step) when set."""
+    p = getattr(fit, "p_family", None)
+    return fit.p_value if p is None else p
+
+
 def _pm(v):
     val, sd, unit = v["value"], v.get("std"), v["unit"]
     unit = "" if unit == "1" else f" {unit}"
@@ -42,7 +48,8 @@ def engineer_summary(result) -> str:
         params = "; ".join(f"fitted {k.replace('_', ' ')} {_pm(v)}" for k, v in b.params.items())
         lines.append(f"The model lacks {b.description}; {params}; held-out NRMSE "
                      f"{b.heldout_nrmse_before:.3f} → {b.heldout_nrmse_after:.3f} "
-                     f"(ΔBIC {b.bic_delta:.0f}, p = {b.p_value:.2g}).")
+                     f"(ΔBIC {b.bic_delta:.0f}, p = {_p(b):.2g}"
+                     f"{' family-wise' if getattr(b, 'p_family', None) is not None else ''}).")
     return " Then: ".join(lines)
 
 
@@ -66,6 +73,12 @@ def _markdown(result, figs) -> str:
             for x in w) + ".")
     if mm["bands_hz"]:
         out.append("Bands: " + ", ".join(f"{lo:.0f}–{hi:.0f} Hz" for lo, hi in mm["bands_hz"][:8]) + ".")
+    peaks = getattr(result.mismatch, "excess_peaks", ())
+    if peaks:
+        out.append("The recording has more response than the model (excess peaks, where a "
+                   "missing resonance or line would show): " + ", ".join(
+                       f"{b.lo_hz:.0f}–{b.hi_hz:.0f} Hz (peak {b.peak_hz:.0f} Hz, z {b.peak_z:.1f})"
+                       for b in peaks) + ".")
     out += ["", "## Candidates (step 1)", "",
             "| rank | effect | where | params | held-out NRMSE | ΔBIC | p | signature |",
             "|---|---|---|---|---|---|---|---|"]

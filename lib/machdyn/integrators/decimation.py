@@ -92,11 +92,25 @@ def block_average(x, block):
     return x[: n * block].reshape((n, block) + x.shape[1:]).mean(axis=1)
 
 
+_FIR_TAPS: dict = {}
+
+
+def _fir_taps(factor):
+    """The taps ``resample_poly(x, 1, factor)`` designs with its default Kaiser window
+    (``firwin(20 factor + 1, 1/factor, ("kaiser", 5.0))``), designed once per factor."""
+    taps = _FIR_TAPS.get(factor)
+    if taps is None:
+        taps = _FIR_TAPS[factor] = signal.firwin(2 * 10 * factor + 1, 1.0 / factor,
+                                                 window=("kaiser", 5.0))
+    return taps
+
+
 def fir_decimate(x, factor):
     """FIR decimation by ``factor`` along axis 0 (``resample_poly``, Kaiser beta 5)."""
     if factor == 1:
         return np.asarray(x, float)
-    return signal.resample_poly(np.asarray(x, float), 1, factor, axis=0, padtype="line")
+    return signal.resample_poly(np.asarray(x, float), 1, factor, axis=0, padtype="line",
+                                window=_fir_taps(factor))
 
 
 def decimation_response(frequency_hz, dt_s, block, fir_factor):

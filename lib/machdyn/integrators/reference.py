@@ -129,14 +129,16 @@ class _System:
         return v
 
 
-def integrate_reference(cm, times_s, *, method="LSODA", rtol=1e-9, atol=None, max_step=None):
+def integrate_reference(cm, times_s, *, method="LSODA", rtol=1e-9, atol=None, max_step=None,
+                        initial_positions=None, initial_velocities=None):
     """Integrate a compiled model with solve_ivp and sample it at ``times_s``.
 
     Parameters
     ----------
     cm : CompiledModel
     times_s : numpy.ndarray
-        Increasing sample times [s], starting at 0.
+        Increasing sample times [s]; the first is the start (0 for the model's declared
+        initial state).
     method : str
         solve_ivp method (``"Radau"``, ``"LSODA"``, ``"BDF"``, ``"DOP853"``...).
     rtol : float
@@ -146,6 +148,8 @@ def integrate_reference(cm, times_s, *, method="LSODA", rtol=1e-9, atol=None, ma
         (1 mm, 1 m/s, 1 J).
     max_step : float, optional
         Largest step [s] (default: unlimited).
+    initial_positions, initial_velocities : numpy.ndarray, optional
+        State at ``times_s[0]`` (default: the model's declared ``cm.w_init``, ``cm.v_init``).
 
     Returns
     -------
@@ -158,16 +162,19 @@ def integrate_reference(cm, times_s, *, method="LSODA", rtol=1e-9, atol=None, ma
     sys = _System(cm)
     n = sys.n
     times = np.asarray(times_s, float)
-    y = np.concatenate([cm.w_init, cm.v_init, np.zeros(3)])
+    w0 = cm.w_init if initial_positions is None else np.asarray(initial_positions, float)
+    v0 = cm.v_init if initial_velocities is None else np.asarray(initial_velocities, float)
+    y = np.concatenate([w0, v0, np.zeros(3)])
     if atol is None:
         atol = rtol * 1e-3 * np.ones(2 * n + 3)
     modes = {e: 0 for e in sys.fric}
+    t_first = float(times[0])
     for e in sys.fric:
-        vr = sys.rel_velocity(0.0, y, e)
+        vr = sys.rel_velocity(t_first, y, e)
         if vr != 0.0:
             modes[e] = int(np.sign(vr))
         else:
-            d = sys.evaluate(0.0, y, modes)
+            d = sys.evaluate(t_first, y, modes)
             if abs(d["hold"][e]) > d["cap"][e]:
                 modes[e] = int(-np.sign(d["hold"][e]))
     counter = [0]

@@ -4,8 +4,9 @@ A model is a YAML file (docs/model-format.md): dofs, prescribed inputs, coupling
 position-dependent ratio, and elements from :mod:`machdyn.elements`. Public API:
 
 - :func:`load_model` (file -> :class:`Model`), edits ``Model.with_element /
-  without_element / with_params`` (each returns a new model)
-- :func:`simulate` -> :class:`SimulationResult` (``.to_dataframe()``)
+  without_element / with_params / with_dof / with_input / with_coupling`` (each returns a new model)
+- :func:`simulate` -> :class:`SimulationResult` (``.to_dataframe()``); a run may start
+  from a :class:`SimulationState` (warm start) and return states at chosen times
 - :func:`modal_analysis`, :func:`natural_frequencies_over_stroke`
 - :func:`stable_time_step`
 """
@@ -16,9 +17,9 @@ from machdyn.models.modal import (ModalResult, linearised_matrices, modal_analys
 from machdyn.models.model import (CompiledModel, Coupling, Dof, Element, Input, Model,
                                   PositionTable)
 from machdyn.models.result import SimulationResult
-from machdyn.models.simulate import simulate
+from machdyn.models.simulate import SimulationState, simulate
 
 __all__ = ["load_model", "Model", "CompiledModel", "Dof", "Input", "Coupling", "Element",
-           "PositionTable", "simulate", "SimulationResult", "modal_analysis",
+           "PositionTable", "simulate", "SimulationState", "SimulationResult", "modal_analysis",
            "natural_frequencies_over_stroke", "linearised_matrices", "ModalResult",
            "stable_time_step", "StabilityLimit"]

@@ -7,7 +7,8 @@ import numpy as np
 
 from . import SYNTHETIC_TAG, new_figure
 
-__all__ = ["plot_fit_before_after", "plot_residual_scalogram", "plot_candidate_ranking"]
+__all__ = ["plot_fit_before_after", "plot_residual_scalogram", "plot_candidate_ranking",
+           "plot_suite_scores"]
 
 
 def _title(text, synthetic):
@@ -72,4 +73,36 @@ def plot_candidate_ranking(labels, heldout_before, heldout_after, bic_delta, *, 
     ax.set_xlabel("held-out NRMSE [-]")
     ax.legend(loc="lower right")
     ax.set_title(_title("machdyn demo: candidate ranking (held-out NRMSE after refit)", synthetic))
+    return fig
+
+
+def plot_suite_scores(names, heldout_before, heldout_after, passed, *, null_text=""):
+    """Concealed-effect suite: held-out NRMSE of each case before and after the diagnosis.
+
+    Parameters
+    ----------
+    names : list of str
+        Case names.
+    heldout_before, heldout_after : array_like
+        Held-out NRMSE (-) of the base model and of the model with the named effect.
+    passed : array_like of bool
+        Right effect and place and >= 50 % improvement.
+    null_text : str
+        A line on the null recordings, shown under the title.
+    """
+    n = len(names)
+    fig, ax = new_figure(figsize=(9, 0.42 * n + 1.8))
+    y = np.arange(n)[::-1]
+    before = np.asarray(heldout_before, float)
+    after = np.asarray(heldout_after, float)
+    ax.barh(y + 0.18, before, height=0.36, color="tab:gray", label="base model")
+    ax.barh(y - 0.18, after, height=0.36,
+            color=["tab:green" if ok else "tab:red" for ok in passed],
+            label="with the named effect (green: right effect and place, >= 50 % better)")
+    ax.plot(0.5 * before, y, "k|", ms=9, label="50 % of the base")
+    ax.set_yticks(y, list(names), fontsize=8)
+    ax.set_xlabel("held-out NRMSE of the cycle average [-]")
+    ax.legend(loc="lower right", fontsize=7)
+    title = _title("machdyn: concealed-effect suite over paper 1's model, full vocabulary", True)
+    ax.set_title(title + (f"\n{null_text}" if null_text else ""), fontsize=9)
     return fig

@@ -110,11 +110,20 @@ class PositionDependentStiffness(Hypothesis):
         out = []
         for e in _elastic(model):
             k = e.params["stiffness"]
+            kept = []
             for s in _movers(model, e):
                 if isinstance(k, PositionTable) and s != k.over:
                     continue
-                if sim is not None and np.ptp(coordinate_history(sim, s)) <= 0:
-                    continue
+                if sim is not None:
+                    x = coordinate_history(sim, s)
+                    if np.ptp(x) <= 0:
+                        continue
+                    # a coordinate that moves with one already kept (|corr| > 0.999 over the
+                    # run: the rod's two ends over a 75 mm stroke differ by its um deflection)
+                    # gives the same k(s) up to an affine map: the same physics, one place
+                    if any(abs(np.corrcoef(x, y)[0, 1]) > 0.999 for y in kept):
+                        continue
+                    kept.append(x)
                 out.append(Place(element=e.id, dofs=(e.a, e.b), coordinate=s))
         return out
 
