@@ -235,7 +235,12 @@ def _expected_cost(cand):
     return 7 ** len(axes) + 20 * len(free)
 
 
-def _run_fits(cands, model, predictor, data, *, jobs, seed, progress):
+def _run_fits(cands, fit_fn, fit_args, *, jobs, seed, progress):
+    """Fit every candidate ``(effect, place, params, signature)``, in worker processes when
+    ``jobs > 1`` (fork: the compiled kernel is shared, not recompiled); results in the
+    candidates' order. ``fit_fn(effect, place, params, *fit_args, signature=, seed=)`` is
+    :func:`fit_candidate` (cycle path) or the time path's fit; the tqdm bar names the
+    candidates being fitted."""
     from tqdm.auto import tqdm
     bar = tqdm(total=len(cands), desc="diagnose", disable=not progress, leave=False)
     fits = []
@@ -243,8 +248,7 @@ def _run_fits(cands, model, predictor, data, *, jobs, seed, progress):
         if jobs <= 1:
             for k, (eff, w, params, sig) in enumerate(cands):
                 bar.set_postfix_str(f"fitting {eff}@{w.label}")
-                fits.append(fit_candidate(eff, w, params, model, predictor, data, signature=sig,
-                                          seed=seed + k))
+                fits.append(fit_fn(eff, w, params, *fit_args, signature=sig, seed=seed + k))
                 bar.update()
         else:
             import multiprocessing as mp
@@ -253,7 +257,7 @@ def _run_fits(cands, model, predictor, data, *, jobs, seed, progress):
             # is left with one long fit at the end
             order = sorted(range(len(cands)), key=lambda k: -_expected_cost(cands[k]))
             with ProcessPoolExecutor(max_workers=int(jobs), mp_context=ctx) as pool:
-                futs = {pool.submit(fit_candidate, *cands[k][:3], model, predictor, data,
+                futs = {pool.submit(fit_fn, *cands[k][:3], *fit_args,
                                     signature=cands[k][3], seed=seed + k): cands[k][:2]
                         for k in order}
                 pending = set(futs)
@@ -386,7 +390,8 @@ def diagnose(model, recording, *, channel=None, effects=None, jobs=1, false_alar
         cands = _candidates(hyps, current, mm_k, al_k, sim, exclude=tried,
                             hold=hold)[:int(max_candidates)]
         data = prepare_fit_data(al_k)
-        fits = _run_fits(cands, current, predictor, data, jobs=jobs, seed=seed + 1000 * k,
+        fits = _run_fits(cands, fit_candidate, (current, predictor, data), jobs=jobs,
+                         seed=seed + 1000 * k,
                          progress=progress)
         dec = decide(fits, alpha, seed=seed + 1000 * k)
         steps.append(DiagnosisStep(k + 1, al_k, mm_k, fits, dec, sim.channel))
@@ -422,7 +427,21 @@ def diagnose(model, recording, *, channel=None, effects=None, jobs=1, false_alar
     return result
 
 
-def _assemble(model, recording, target, al, mm, steps, current, alpha):
+def _verdict_and_sequence(mm, steps):
+    """The decision of a diagnosis from its steps (shared by the cycle and time paths).
+
+    Returns
+    -------
+    verdict : str
+    best : CandidateFit or None
+        The first effect added.
+    tied : list of str or None
+        Labels of the tied candidates when the verdict is ``ambiguous``.
+    candidates : list of dict
+        The first step's ranked candidates (report form).
+    sequence : list of dict or None
+        One entry per accepted effect (report form).
+    """
     first = steps[0] if steps else None
     accepted = [s for s in steps if s.decision.best is not None]
     if not mm.significant:
@@ -451,9 +470,19 @@ def _assemble(model, recording, target, al, mm, steps, current, alpha):
         last = steps[-1]
         if last.decision.verdict == "ambiguous":
             sequence[-1]["stopped"] = "ambiguous: " + ", ".join(f.label for f in last.decision.tied)
-    rec_info = {"file": None if recording.path is None else str(recording.path),
-                "channel": target.channel, "synthetic": recording.synthetic, "unit": target.unit}
+    return verdict, best, tied, candidates, sequence
+
+
+def _recording_info(recording, target) -> dict:
+    """The report's ``recording`` object."""
+    return {"file": None if recording.path is None else str(recording.path),
+            "channel": target.channel, "synthetic": recording.synthetic, "unit": target.unit}
+
+
+def _assemble(model, recording, target, al, mm, steps, current, alpha):
+    verdict, best, tied, candidates, sequence = _verdict_and_sequence(mm, steps)
     report = build_report(mm, candidates=candidates, best=None if best is None else best.to_report(),
                           tied=tied, sequence=sequence, verdict=verdict, nrmse_before=al.nrmse,
-                          recording=rec_info, model=str(model.source or model.name))
+                          recording=_recording_info(recording, target),
+                          model=str(model.source or model.name))
     return DiagnosisResult(report, verdict, best, steps, current, al, mm)

@@ -52,7 +52,7 @@ from machdyn.models.simulate import simulate
 from ._decide import decide
 from ._fit import (CandidateFit, _central_jacobian, _from_z, _sign_flip_p, _to_z,
                    resolve_target)
-from ._locate import Band, Mismatch, NoiseFloor, Window
+from ._locate import Band, Mismatch, NoiseFloor, Window, _runs
 from ._metrics import effective_sample_size, nrmse
 from .hypotheses import HYPOTHESES, get_hypotheses
 from .hypotheses.base import CycleSimulation, Param, Place
@@ -497,20 +497,13 @@ def locate_in_time(residual_raw, fs_hz: float, band_hz: float, noise_sigma: floa
     thr_t = stats.chi2.isf(alpha / 2 / len(starts), 2 * m)
     above_t = stat_t > thr_t
     windows = []
-    i = 0
-    while i < above_t.size:
-        if above_t[i]:
-            j = i
-            while j + 1 < above_t.size and above_t[j + 1]:
-                j += 1
-            k = i + int(np.argmax(stat_t[i:j + 1]))
-            zt = float(stat_t[k] / (2 * m))
-            windows.append(Window(None, None, float(t_all[starts[i]]),
-                                  float(t_all[min(starts[j] + seg - 1, t_all.size - 1)]),
-                                  zt, None, float(t_all[starts[k] + seg // 2])))
-            i = j + 1
-        else:
-            i += 1
+    for i, stop in _runs(above_t, False, 0):
+        j = stop - 1
+        k = i + int(np.argmax(stat_t[i:j + 1]))
+        zt = float(stat_t[k] / (2 * m))
+        windows.append(Window(None, None, float(t_all[starts[i]]),
+                              float(t_all[min(starts[j] + seg - 1, t_all.size - 1)]),
+                              zt, None, float(t_all[starts[k] + seg // 2])))
     # bands: Welch average
     k_seg = len(starts)
     k_eff = k_seg / (1.0 + 2 * 0.167 ** 2 * (k_seg - 1) / k_seg)   # Hann, 50 % overlap (Welch 1967)
@@ -520,19 +513,12 @@ def locate_in_time(residual_raw, fs_hz: float, band_hz: float, noise_sigma: floa
     sig = inb & (welch > thr_b * p0)
     bands = []
     df = fs / seg
-    i = 0
     fi = np.flatnonzero(inb)
-    while i < freq.size:
-        if sig[i]:
-            j = i
-            while j + 1 < freq.size and sig[j + 1]:
-                j += 1
-            kk = i + int(np.argmax(welch[i:j + 1]))
-            bands.append(Band(float(max(freq[i] - df / 2, 0.0)), float(freq[j] + df / 2), int(i),
-                              int(j), float(welch[kk] / p0), float(freq[kk])))
-            i = j + 1
-        else:
-            i += 1
+    for i, stop in _runs(sig, False, 0):
+        j = stop - 1
+        kk = i + int(np.argmax(welch[i:j + 1]))
+        bands.append(Band(float(max(freq[i] - df / 2, 0.0)), float(freq[j] + df / 2), int(i),
+                          int(j), float(welch[kk] / p0), float(freq[kk])))
     # lines above the local continuum
     half = max(6, int(round(15.0 / df)))
     gap = max(2, int(round(3.0 / df)))
@@ -1079,7 +1065,7 @@ def diagnose_in_time(model, recording, *, channel=None, effects=None, jobs=1,
         Unknown channel or dof, wrong unit, a drive channel on a non-input, a record too
         short for the block split, a sample rate below twice the band of interest.
     """
-    from ._diagnose import _load
+    from ._diagnose import _load, _run_fits
     t_start = time.perf_counter()
     alpha = float(false_alarm_rate)
     model, recording = _load(model, recording)
@@ -1123,7 +1109,8 @@ def diagnose_in_time(model, recording, *, channel=None, effects=None, jobs=1,
                  if target.unit in ("N", "N*m") else None)
         cands = _candidates(hyps, base.model, mm_k, view, sim, exclude=tried,
                             force_scale=scale, hold=hold)[:int(max_candidates)]
-        fits = _run(cands, base, data, band, jobs=jobs, seed=seed + 1000 * k, progress=progress)
+        fits = _run_fits(cands, fit_time_candidate, (base, data, band), jobs=jobs,
+                         seed=seed + 1000 * k, progress=progress)
         ok, small = _practical(fits, float(min_improvement))
         dec = decide(ok, alpha)
         dec.ranked = dec.ranked + sorted(small, key=lambda f: f.bic_delta)
@@ -1145,70 +1132,16 @@ def diagnose_in_time(model, recording, *, channel=None, effects=None, jobs=1,
     return result
 
 
-def _run(cands, base, data, band, *, jobs, seed, progress):
-    from concurrent.futures import ProcessPoolExecutor
-    from tqdm.auto import tqdm
-    bar = tqdm(total=len(cands), desc="diagnose", disable=not progress, leave=False)
-    fits = []
-    try:
-        if int(jobs) <= 1:
-            for k, (eff, w, params, sig) in enumerate(cands):
-                bar.set_postfix_str(f"fitting {eff}@{w.label}")
-                fits.append(fit_time_candidate(eff, w, params, base, data, band, signature=sig,
-                                               seed=seed + k))
-                bar.update()
-        else:
-            import multiprocessing as mp
-            ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else None
-            with ProcessPoolExecutor(max_workers=int(jobs), mp_context=ctx) as pool:
-                futs = [pool.submit(fit_time_candidate, eff, w, params, base, data, band,
-                                    signature=sig, seed=seed + k)
-                        for k, (eff, w, params, sig) in enumerate(cands)]
-                for (eff, w, _p, _s), fut in zip(cands, futs):
-                    bar.set_postfix_str(f"fitting {eff}@{w.label}")
-                    fits.append(fut.result())
-                    bar.update()
-    finally:
-        bar.close()
-    return fits
-
-
 def _assemble(model, recording, target, base, mm, steps, current, alpha, data):
+    from ._diagnose import _recording_info, _verdict_and_sequence
     from ._report import build_report
-    first = steps[0] if steps else None
-    accepted = [s for s in steps if s.decision.best is not None]
-    if not mm.significant:
-        verdict, best, tied = "no_significant_mismatch", None, None
-    elif first is None:
-        verdict, best, tied = "missing_physics", None, None
-    elif accepted:
-        verdict, best, tied = "missing_physics", accepted[0].decision.best, None
-    elif first.decision.verdict == "ambiguous":
-        verdict, best, tied = "ambiguous", None, [f.label for f in first.decision.tied]
-    else:
-        verdict, best, tied = "no_significant_mismatch", None, None
-    candidates = [f.to_report() for f in first.decision.ranked] if first else []
-    sequence = None
-    if accepted:
-        sequence = []
-        for s in accepted:
-            b = s.decision.best
-            sequence.append({"step": s.step, "effect": b.effect, "where": b.where.to_dict(),
-                             "nrmse_after": float(b.nrmse_after),
-                             "heldout_nrmse_after": float(b.heldout_nrmse_after),
-                             "bic_delta": float(b.bic_delta), "p_value": float(b.p_value),
-                             "mismatch_after": None if s.mismatch_after is None
-                             else s.mismatch_after.to_dict()})
-        if steps[-1].decision.verdict == "ambiguous":
-            sequence[-1]["stopped"] = "ambiguous: " + ", ".join(f.label for f in steps[-1].decision.tied)
-    rec_info = {"file": None if recording.path is None else str(recording.path),
-                "channel": target.channel, "synthetic": recording.synthetic, "unit": target.unit}
-    y = data.recorded
-    nb = nrmse(y[data.scored], base.predicted[data.scored])
+    verdict, best, tied, candidates, sequence = _verdict_and_sequence(mm, steps)
+    nb = nrmse(data.recorded[data.scored], base.predicted[data.scored])
     report = build_report(mm, candidates=candidates,
                           best=None if best is None else best.to_report(), tied=tied,
                           sequence=sequence, verdict=verdict, nrmse_before=nb,
-                          recording=rec_info, model=str(model.source or model.name))
+                          recording=_recording_info(recording, target),
+                          model=str(model.source or model.name))
     return TimeDiagnosisResult(report, verdict, best, steps, current, base, mm, data)
 
 
@@ -1217,7 +1150,7 @@ def _assemble(model, recording, target, base, mm, steps, current, alpha, data):
 # ------------------------------------------------------------------------------------
 def time_summary(result) -> str:
     """The verdict for an engineer, one sentence per accepted effect."""
-    from ._write import _pm
+    from ._write import effect_sentence
     rep = result.report
     if result.verdict == "no_significant_mismatch":
         return ("No hypothesis of the vocabulary earns its parameters on the held-out data "
@@ -1229,10 +1162,7 @@ def time_summary(result) -> str:
         b = s.decision.best
         if b is None:
             continue
-        ps = "; ".join(f"{k} {_pm(v)}" for k, v in b.params.items())
-        lines.append(f"the model lacks {b.description}; fitted {ps}; held-out NRMSE "
-                     f"{b.heldout_nrmse_before:.3f} → {b.heldout_nrmse_after:.3f} "
-                     f"(ΔBIC {b.bic_delta:.0f}, p = {b.p_value:.2g})")
+        lines.append(effect_sentence(b))
     return "Step " + ". Step ".join(f"{i + 1}: {t}" for i, t in enumerate(lines)) + "."
 
 

@@ -8,13 +8,26 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["write_outputs", "engineer_summary"]
+__all__ = ["write_outputs", "engineer_summary", "effect_sentence"]
 
 
 def _p(fit):
     """The p-value the report states: family-wise (max-T over the step) when set."""
     p = getattr(fit, "p_family", None)
     return fit.p_value if p is None else p
+
+
+def effect_sentence(fit) -> str:
+    """One accepted effect for an engineer: what is missing, fitted values, held-out NRMSE.
+
+    E.g. "The model lacks Coulomb friction on y3 ...; fitted seal force 10.1 ± 0.08 N;
+    held-out NRMSE 0.124 → 0.041 (ΔBIC -900, p = 0.0005 family-wise)".
+    """
+    params = "; ".join(f"fitted {k.replace('_', ' ')} {_pm(v)}" for k, v in fit.params.items())
+    family = " family-wise" if getattr(fit, "p_family", None) is not None else ""
+    return (f"The model lacks {fit.description}; {params}; held-out NRMSE "
+            f"{fit.heldout_nrmse_before:.3f} → {fit.heldout_nrmse_after:.3f} "
+            f"(ΔBIC {fit.bic_delta:.0f}, p = {_p(fit):.2g}{family})")
 
 
 def _pm(v):
@@ -45,11 +58,7 @@ def engineer_summary(result) -> str:
         b = s.decision.best
         if b is None:
             continue
-        params = "; ".join(f"fitted {k.replace('_', ' ')} {_pm(v)}" for k, v in b.params.items())
-        lines.append(f"The model lacks {b.description}; {params}; held-out NRMSE "
-                     f"{b.heldout_nrmse_before:.3f} → {b.heldout_nrmse_after:.3f} "
-                     f"(ΔBIC {b.bic_delta:.0f}, p = {_p(b):.2g}"
-                     f"{' family-wise' if getattr(b, 'p_family', None) is not None else ''}).")
+        lines.append(effect_sentence(b) + ".")
     return " Then: ".join(lines)
 
 

@@ -20,7 +20,7 @@ def _title(prefix, text, synthetic):
 
 
 def plot_time_fit(time_s, recorded, before, after, *, unit="", prefix="", synthetic=False,
-                  zoom_s=None, label_after="model after"):
+                  zoom_s=None, label_after="model after", quantity="compared channel"):
     """Band-limited recording, refitted base model and final model over time (s, unit).
 
     Top: the whole record; bottom: a zoom (``zoom_s`` = (t0, t1), default the first 10 %)
@@ -32,7 +32,7 @@ def plot_time_fit(time_s, recorded, before, after, *, unit="", prefix="", synthe
     if after is not None:
         ax.plot(time_s, after, color="tab:green", lw=0.6, label=label_after)
     ax.set_xlabel("time [s]")
-    ax.set_ylabel(f"[{unit}]")
+    ax.set_ylabel(f"{quantity} [{unit}]")
     ax.legend(loc="upper right", fontsize=8)
     ax.set_title(_title(prefix, "recording vs model before and after", synthetic))
     t0, t1 = zoom_s or (time_s[0], time_s[0] + 0.1 * (time_s[-1] - time_s[0]))
@@ -113,6 +113,7 @@ def time_diagnosis_figures(result, out) -> dict:
     fig = plot_time_fit(t[s], d.recorded[s], result.base.predicted[s],
                         None if final is None else final[s], unit=unit, prefix=prefix,
                         synthetic=syn,
+                        quantity=f"channel '{result.report.get('recording', {}).get('channel', '')}'",
                         label_after="model after: " + " + ".join(st.decision.best.effect
                                                                  for st in accepted))
     figs["fig_fit"] = save_figure(fig, out, "diagnose_fit")
