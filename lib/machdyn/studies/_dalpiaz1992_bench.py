@@ -35,7 +35,7 @@ from machdyn.bench import (BENCH_PARAMS_FILE, BENCH_SOURCE, AcquisitionChain, Ca
                            tach_times_from_angle, write_bench_recording)
 from machdyn.errors import MachdynInputError
 from machdyn.io import Recording
-from machdyn.models import Dof, Element, Input, Model, load_model, simulate
+from machdyn.models import Dof, Element, Model, load_model, simulate
 from machdyn.models.laws import FunctionLaw
 from machdyn.models.reduction import reduce_lower_coordinate
 from machdyn.params import load_table
@@ -112,11 +112,7 @@ def _with_cam(model: Model, *, speed_rpm, deviation_rms_m, correlation_rad, seed
                             "deviation_rms_um": float(deviation_rms_m) * 1e6,
                             "correlation_deg": math.degrees(correlation_rad),
                             "seed": int(seed), "lever_ratio": i})
-    inputs = tuple(Input(inp.id, inp.kind, law) if inp.id == "x0" else inp
-                   for inp in model.inputs)
-    new = dataclasses.replace(model, inputs=inputs)
-    new.validate()
-    return new
+    return model.with_input("x0", law)
 
 
 def paper_model(condition: str = "sound", *, speed_rpm: float = 500.0, seed: int = 0) -> Model:

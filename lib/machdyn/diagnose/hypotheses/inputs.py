@@ -19,7 +19,6 @@ public input edit yet).
 """
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,12 +31,8 @@ __all__ = ["SpeedFluctuation", "ProfileError", "with_input_law"]
 
 
 def with_input_law(model, input_id, law):
-    """A new model whose input ``input_id`` follows ``law`` (private edit helper)."""
-    inputs = tuple(dataclasses.replace(i, law=law) if i.id == input_id else i
-                   for i in model.inputs)
-    new = dataclasses.replace(model, inputs=inputs)
-    new.validate()
-    return new
+    """A new model whose input ``input_id`` follows ``law`` (:meth:`Model.with_input`)."""
+    return model.with_input(input_id, law)
 
 
 @dataclass(frozen=True, eq=False)
