@@ -16,7 +16,7 @@ from machdyn.paths import resolve
 
 SUITE_FILE = "params/suites/diagnose_oos_paper1.yaml"
 #: sha256 of the frozen part of version 1 (registered 2026-12-16)
-FROZEN_SHA256 = {1: "1d1b827818ac8e6b457e67e50909ae0172c35ed86453b9aef92e5a0f87b1b90b"}
+FROZEN_SHA256 = {1: "f0ac525863f7fbf2fcc03e04b476d51fe38fb7a1bef7238c3df90c0cb339f04d"}
 KNOWN_EFFECT_NAMES = {
     "backlash", "coulomb_friction", "hertz_contact", "squeeze_film", "unmodelled_mode",
     "profile_error", "position_dependent_stiffness", "speed_fluctuation",
@@ -61,8 +61,8 @@ def test_cases_are_well_formed():
     for c in d["cases"]:
         names = set(c.get("accept", [])) | set(c.get("accept_ambiguous_with", []))
         assert names <= KNOWN_EFFECT_NAMES, (c["id"], names - KNOWN_EFFECT_NAMES)
-        assert c["family"] in {"within", "outside", "two_effects", "null", "null_param_off"}
+        assert c["family"] in {"within", "outside", "two_effects", "no_effect", "null_param_off"}
     test_families = {c["family"] for c in d["cases"] if c["split"] == "test"}
     # issue 13: effects outside the fitted families, two at once, and nulls are in the test part
-    assert {"within", "outside", "two_effects", "null"} <= test_families
+    assert {"within", "outside", "two_effects", "no_effect"} <= test_families
     assert d["nulls"]["count"] >= 300

@@ -30,7 +30,7 @@
 #                 name among at most 3;
 #   - `missed`    if no_significant_mismatch on an effect case;
 #   - `wrong`     otherwise (a different name, or an invented effect on a null).
-#   Null cases are correct iff the verdict is no_significant_mismatch, or a name in `accept`.
+#   Null cases (family no_effect / null_param_off) are correct iff the verdict is no_significant_mismatch, or a name in `accept`.
 #   Refit gain: reported per case (held-out NRMSE base vs refit); within-family cases must
 #   reach >= 50 % lower held-out NRMSE (issue 13 item 3) — a miss is reported with its residual.
 version: 1
@@ -67,8 +67,8 @@ cases:
      accept: [coulomb_friction], accept_ambiguous_with: [backlash, hertz_contact], place: {dofs: [y3]}, family: outside}
   - {id: dev_two_effects, split: dev, seed: 1109, effects: [{kind: clearance_scale, element: cam_roller, factor: 1.7}, {kind: damping_scale, element: lever, factor: 3.0}],
      accept: [backlash, damping_change], accept_ambiguous_with: [coulomb_friction, hertz_contact], family: two_effects}
-  - {id: dev_null_a, split: dev, seed: 1110, effects: [], accept: [], family: null}
-  - {id: dev_null_b, split: dev, seed: 1111, effects: [], accept: [], family: null, interference: [{hz: 173.7, ratio_to_cycle_rms: 0.05}]}
+  - {id: dev_null_a, split: dev, seed: 1110, effects: [], accept: [], family: no_effect}
+  - {id: dev_null_b, split: dev, seed: 1111, effects: [], accept: [], family: no_effect, interference: [{hz: 173.7, ratio_to_cycle_rms: 0.05}]}
   - {id: dev_null_lever_off, split: dev, seed: 1112, effects: [{kind: stiffness_scale, element: lever, factor: 0.93}], accept: [stiffness_change], family: null_param_off}
   # ---------------------------------------------------------------- test part (scored once per change)
   - {id: test_backlash_g2, split: test, seed: 2201, effects: [{kind: clearance_scale, element: rod, factor: 2.2}],
@@ -92,7 +92,7 @@ cases:
      accept: [coulomb_friction], accept_ambiguous_with: [backlash, hertz_contact], place: {dofs: [y3]}, family: outside}
   - {id: test_two_effects, split: test, seed: 2210, effects: [{kind: added_mode, on: y3, frequency_hz: 520.0, mass_ratio: 0.06, damping_ratio: 0.02}, {kind: seal_force_scale, element: guide_friction, factor: 2.0}],
      accept: [unmodelled_mode, coulomb_friction], accept_ambiguous_with: [position_dependent_stiffness, stiffness_change, backlash, hertz_contact], family: two_effects}
-  - {id: test_null_a, split: test, seed: 2211, effects: [], accept: [], family: null, interference: [{hz: 311.9, ratio_to_cycle_rms: 0.08}]}
+  - {id: test_null_a, split: test, seed: 2211, effects: [], accept: [], family: no_effect, interference: [{hz: 311.9, ratio_to_cycle_rms: 0.08}]}
   - {id: test_null_damping_off, split: test, seed: 2212, effects: [{kind: damping_scale, element: lever, factor: 1.10}], accept: [damping_change], family: null_param_off}
 nulls:                        # false-alarm count: >= 300 null recordings (issue 13 item 5)
   count: 300
