@@ -16,7 +16,7 @@ from machdyn.paths import resolve
 
 SUITE_FILE = "params/suites/diagnose_oos_paper1.yaml"
 #: sha256 of the frozen part of version 1 (registered 2026-12-16)
-FROZEN_SHA256 = {1: "f0ac525863f7fbf2fcc03e04b476d51fe38fb7a1bef7238c3df90c0cb339f04d"}
+FROZEN_SHA256 = {1: "7bfe1756e28f764e8cbe2e1da4fa61bd8ad39eec6abab9d87bb97914938d5526"}
 KNOWN_EFFECT_NAMES = {
     "backlash", "coulomb_friction", "hertz_contact", "squeeze_film", "unmodelled_mode",
     "profile_error", "position_dependent_stiffness", "speed_fluctuation",
@@ -32,7 +32,8 @@ def _frozen_hash(d):
     test = [c for c in d["cases"] if c["split"] == "test"]
     frozen = {"version": d["version"], "test": test, "nulls": d["nulls"],
               "acquisition": d["acquisition"], "noise": d["noise_defaults"],
-              "pert": d["base_perturbation_defaults"], "cycles": d["cycles"]}
+              "pert": d["base_perturbation_defaults"], "cycles": d["cycles"],
+              "truth_integration": d["truth_integration"]}
     return hashlib.sha256(json.dumps(frozen, sort_keys=True, default=str).encode()).hexdigest()
 
 

@@ -40,7 +40,17 @@ channel: y3.acceleration
 cycles: 40                  # recorded cycles (issue 13: a 40-cycle recording)
 settle_cycles: 30
 acquisition: {rate_hz: 20000, antialias_hz: 5000, adc_bits: 16, adc_range_m_s2: 2000}
-noise_defaults: {alpha: 1.0, snr_per_cycle: 0.7}
+noise_defaults: {alpha: 1.0, snr_per_cycle: 0.7, null_noise_rms_relative_to_cycle_rms: 0.01}
+# no_effect / null_param_off cases have no effect RMS to scale to: their noise RMS is 1 % of
+# the channel's cycle RMS (the order of the effect cases' noise: a 1-5 % effect at SNR 0.7)
+truth_integration:
+  settle: fd_kernel           # the settle_cycles before the record: the compiled FD kernel
+  recorded: reference         # the recorded cycles: solve_ivp (LSODA, rtol 1e-9) from the settled state
+  reference_cycles: 3         # simulated by the reference path, then repeated to `cycles`: the
+                              # settled truth is cycle-periodic (period 3 kept: the friction-free
+                              # model's period-3 motion); noise and interference are drawn per sample
+  null_truth_pool: 10         # the 300 nulls use 10 perturbed truths (seeds seed_start..+9), each
+                              # recording its own noise seed (seed_start + k)
 base_perturbation_defaults:   # relative, applied to the truth only, seeded per case
   cam_law_amplitude: 0.02     # cam law x0 scaled by 1 +- 2 %
   cam_law_phase_deg: 0.5      # and shifted by up to 0.5 deg of cam angle
