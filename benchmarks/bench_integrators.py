@@ -110,13 +110,14 @@ def main(argv=None, out=print):
     block = 3
     xin, vin, _ = _sample_inputs(cm, 0.0, dt, n + 1)
     fext = np.zeros((0, n + 1))
-    nch = channel_count(cm.mass.size, cm.cp_master.size, cm.el_type.size, 1)
+    nch = channel_count(cm.mass.size, cm.n_couplings, cm.el_type.size, 1)
     spec = specialised_kernel(cm)
 
     def kernel_run(kern):
         buf = np.zeros((n // block, nch))
-        wk = work_buffer(cm.mass.size, cm.cp_master.size, cm.el_type.size, 1, 0)
-        kern(dt, n, block, cm.mass, cm.w_init, cm.v_init, xin, vin, fext, *cm.arrays, buf, wk)
+        wk = work_buffer(cm.mass.size, cm.n_couplings, cm.el_type.size, 1, 0)
+        kern(dt, n, block, cm.mass, cm.w_init, cm.v_init, xin, vin, np.zeros_like(xin), fext,
+             *cm.arrays, buf, wk)
         return buf
 
     def hand_run():

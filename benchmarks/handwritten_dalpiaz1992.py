@@ -36,7 +36,9 @@ def check_structure(cm):
                                B.COULOMB_FRICTION]
           and list(cm.ea_kind) == [B.END_INPUT, B.END_DOF, B.END_COUPLED, B.END_GROUND]
           and list(cm.eb_kind) == [B.END_DOF] * 4 and list(cm.eb_idx) == [0, 1, 2, 2]
-          and list(cm.cp_master) == [1] and cm.el_ip[0, B.IP_HERTZ] == B.HERTZ_POINT
+          and cm.cp_master.shape[0] == 1
+          and list(cm.cp_master[0, :3]) == [1, B.END_DOF, 1]
+          and cm.el_ip[0, B.IP_HERTZ] == B.HERTZ_POINT
           and cm.el_ip[0, B.IP_SQUEEZE] == 1 and cm.el_ip[2, B.IP_K_TABLE] >= 0
           and cm.el_ip[2, B.IP_K_COORD_KIND] == B.END_DOF and cm.el_ip[3, B.IP_REF_ELEMENT] == 2
           and cm.el_ip[3, B.IP_RATIO_TABLE] >= 0 and cm.el_ip[3, B.IP_N_TABLE] < 0)
@@ -274,6 +276,6 @@ def run_handwritten(cm, dt, n_samples, block, in_x, in_v, out, w0=None, v0=None)
     check_structure(cm)
     return handwritten_kernel(dt, n_samples, block, cm.mass,
                               cm.w_init if w0 is None else w0, cm.v_init if v0 is None else v0,
-                              in_x, in_v, cm.el_fp, int(cm.cp_table[0]),
+                              in_x, in_v, cm.el_fp, int(cm.cp_table[0, 0]),
                               int(cm.el_ip[2, B.IP_K_TABLE]), int(cm.el_ip[3, B.IP_RATIO_TABLE]),
                               float(cm.cp_c0[0]), *cm.tables, out, np.zeros(out.shape[1]))

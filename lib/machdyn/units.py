@@ -62,6 +62,8 @@ _SI = {
     "torque": "N*m",
     "stiffness": "N/m",
     "rotational_stiffness": "N*m/rad",
+    "length_per_angle": "m/rad",
+    "angle_per_length": "rad/m",
     "damping": "N*s/m",
     "rotational_damping": "N*m*s/rad",
     "inertia": "kg*m^2",
@@ -152,6 +154,14 @@ _TABLE: dict[str, tuple[float, str]] = {
     "kN*m/rad": (1e3, "rotational_stiffness"),
     "N*mm/rad": (1e-3, "rotational_stiffness"),
     "N*m/deg": (180.0 / _PI, "rotational_stiffness"),
+    # transmission ratio of a cam / rack (lift per disc angle) and its inverse
+    "m/rad": (1.0, "length_per_angle"),
+    "mm/rad": (1e-3, "length_per_angle"),
+    "mm/deg": (1e-3 * 180.0 / _PI, "length_per_angle"),
+    "um/deg": (1e-6 * 180.0 / _PI, "length_per_angle"),
+    "rad/m": (1.0, "angle_per_length"),
+    "rad/mm": (1e3, "angle_per_length"),
+    "deg/mm": (1e3 * _PI / 180.0, "angle_per_length"),
     # damping
     "N*s/m": (1.0, "damping"),
     "kN*s/m": (1e3, "damping"),

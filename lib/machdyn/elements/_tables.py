@@ -4,15 +4,39 @@ A table ``t`` occupies ``tab_x[off:off+n]``, ``tab_y[off:off+n]`` with ``off =
 tab_off[t]``, ``n = tab_len[t]``; ``tab_z`` holds the exact running integral
 ``Z(x) = \\int_{x_0}^{x} y dx`` at the nodes (piecewise-quadratic between nodes), used
 for a coupling ``Y = \\int T dx`` and for the energy of a tabulated force-deflection
-curve. Outside the node range a table is held constant (``mode 0``: T, k(s), N(s)) or
-extrapolated with its end slope (``mode 1``: force-deflection curves).
+curve. Outside the node range a table is held constant (``mode 0``: T, k(s), N(s)),
+extrapolated with its end slope (``mode 1``: force-deflection curves) or repeated
+(``mode 2``, *periodic*: the nodes cover exactly one period ``P = x_last - x_first`` with
+equal end values; a lookup wraps ``x`` into ``[x_first, x_last)`` and the integral adds
+``Z(x_last)`` per whole period, so a coupling over a shaft that turns many revolutions
+stays exact).
 """
 from __future__ import annotations
 
 import numpy as np
 from numba import njit
 
-__all__ = ["table_lookup", "table_integral", "build_tables"]
+__all__ = ["table_lookup", "table_integral", "build_tables", "HELD", "EXTRAPOLATED",
+           "PERIODIC"]
+
+HELD = 0          #: held constant outside the nodes
+EXTRAPOLATED = 1  #: extrapolated with the end slopes
+PERIODIC = 2      #: one period tabulated, repeated (last x - first x = period)
+
+
+@njit(cache=True, _nrt=False, inline="always")
+def _wrap(tab_x, off, n, x):
+    """``(x wrapped into [x_first, x_last), number of whole periods)`` of a periodic table."""
+    x0 = tab_x[off]
+    period = tab_x[off + n - 1] - x0
+    turns = np.floor((x - x0) / period)
+    xw = x - turns * period
+    if xw >= tab_x[off + n - 1]:  # rounding at the upper end
+        xw -= period
+        turns += 1.0
+    elif xw < x0:
+        xw = x0
+    return xw, turns
 
 
 @njit(cache=True, _nrt=False, inline="always")
@@ -46,6 +70,8 @@ def table_lookup(t, x, tab_off, tab_len, tab_x, tab_y, tab_mode):
     n = tab_len[t]
     if n == 1:
         return tab_y[off], 0.0
+    if tab_mode[t] == 2:
+        x, _ = _wrap(tab_x, off, n, x)
     i = _segment(tab_x, off, n, x)
     x0 = tab_x[off + i]
     x1 = tab_x[off + i + 1]
@@ -64,7 +90,8 @@ def table_lookup(t, x, tab_off, tab_len, tab_x, tab_y, tab_mode):
 def table_integral(t, x, tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode):
     """Exact integral ``\\int_{x_0}^{x} y(s) ds`` of the piecewise-linear table ``t``.
 
-    Consistent with :func:`table_lookup` outside the range (held or extrapolated).
+    Consistent with :func:`table_lookup` outside the range (held, extrapolated or
+    periodic: ``turns * Z(x_last) + Z(x wrapped)``).
     """
     off = tab_off[t]
     n = tab_len[t]
@@ -75,12 +102,16 @@ def table_integral(t, x, tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode):
             return tab_y[off] * (x - tab_x[off])
         if x >= tab_x[off + n - 1]:
             return tab_z[off + n - 1] + tab_y[off + n - 1] * (x - tab_x[off + n - 1])
+    base = 0.0
+    if tab_mode[t] == 2:
+        x, turns = _wrap(tab_x, off, n, x)
+        base = turns * tab_z[off + n - 1]
     i = _segment(tab_x, off, n, x)
     x0 = tab_x[off + i]
     y0 = tab_y[off + i]
     slope = (tab_y[off + i + 1] - y0) / (tab_x[off + i + 1] - x0)
     d = x - x0
-    return tab_z[off + i] + y0 * d + 0.5 * slope * d * d
+    return base + tab_z[off + i] + y0 * d + 0.5 * slope * d * d
 
 
 def build_tables(tables):

@@ -20,7 +20,8 @@ from machdyn.elements.springs import damper_power, spring_energy, spring_force
 from machdyn.elements.squeeze import squeeze_gap_damping
 
 __all__ = ["assemble_forces", "element_force", "friction_capacity", "clear_forces",
-           "endpoint_state", "distribute_force"]
+           "endpoint_state", "distribute_force", "distribute_coupled", "coupled_outputs",
+           "coupling_term", "coupled_extra_terms"]
 
 
 @njit(cache=True, _nrt=False, inline="always")
@@ -45,14 +46,87 @@ def endpoint_input(idx, w, v, xin, vin, cp_master, cp_table, cp_c0,
 
 
 @njit(cache=True, _nrt=False, inline="always")
+def coupling_term(j, i, w, v, xin, vin, cp_master, cp_table, tab_off, tab_len, tab_x, tab_y,
+                  tab_mode):
+    """Term ``i`` of coupling ``j``: ``(x_i, x_i', T_i(x_i), T_i'(x_i), table, kind, index)``.
+
+    The master of a term is a dof (``w, v``) or a prescribed input (``xin, vin``).
+    """
+    kind = cp_master[j, 1 + 2 * i]
+    m = cp_master[j, 2 + 2 * i]
+    t = cp_table[j, i]
+    if kind == B.END_DOF:
+        x = w[m]
+        xv = v[m]
+    else:
+        x = xin[m]
+        xv = vin[m]
+    ratio, slope = table_lookup(t, x, tab_off, tab_len, tab_x, tab_y, tab_mode)
+    return x, xv, ratio, slope, t, kind, m
+
+
+@njit(cache=True, _nrt=False)
+def coupled_extra_terms(idx, w, v, xin, vin, cp_master, cp_table, tab_off, tab_len, tab_x,
+                        tab_y, tab_z, tab_mode):
+    """``(sum_{i>=1} Z_i(x_i), sum_{i>=1} T_i x_i')`` of coupling ``idx`` (terms after the
+    first; a called, not inlined, function: it keeps the inlined kernels small)."""
+    pos = 0.0
+    vel = 0.0
+    for i in range(1, cp_master[idx, 0]):
+        x, xv, r, _, t, kind, m = coupling_term(idx, i, w, v, xin, vin, cp_master, cp_table,
+                                                tab_off, tab_len, tab_x, tab_y, tab_mode)
+        pos += table_integral(t, x, tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode)
+        vel += r * xv
+    return pos, vel
+
+
+@njit(cache=True, _nrt=False, inline="always")
 def endpoint_coupled(idx, w, v, xin, vin, cp_master, cp_table, cp_c0,
                      tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode):
-    """Coupled coordinate ``y = c0 + Z(x)`` of master ``x``: ``(y, T x', T, master)``."""
-    m = cp_master[idx]
-    t = cp_table[idx]
-    ratio, _ = table_lookup(t, w[m], tab_off, tab_len, tab_x, tab_y, tab_mode)
-    pos = cp_c0[idx] + table_integral(t, w[m], tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode)
-    return pos, ratio * v[m], ratio, m
+    """Coupled coordinate ``y = c0 + sum_i Z_i(x_i)``: ``(y, sum_i T_i x_i', T_0, dof)``.
+
+    ``dof`` is the master of a single-term coupling over a dof (a force ``F`` on ``y`` then
+    adds ``T_0 F`` to it, :func:`distribute_force`); ``-2`` for a coupling with several
+    terms or an input master, whose force :func:`distribute_coupled` spreads over every
+    master by virtual work.
+    """
+    n = cp_master[idx, 0]
+    x, xv, ratio, _, t, kind, m = coupling_term(idx, 0, w, v, xin, vin, cp_master, cp_table,
+                                                tab_off, tab_len, tab_x, tab_y, tab_mode)
+    pos = cp_c0[idx] + table_integral(t, x, tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode)
+    vel = ratio * xv
+    dof = m if (n == 1 and kind == B.END_DOF) else -2
+    if n > 1:
+        dp, dv = coupled_extra_terms(idx, w, v, xin, vin, cp_master, cp_table, tab_off,
+                                     tab_len, tab_x, tab_y, tab_z, tab_mode)
+        pos += dp
+        vel += dv
+    return pos, vel, ratio, dof
+
+
+@njit(cache=True, _nrt=False, inline="always")
+def coupled_outputs(j, w, v, a, xin, vin, ain, cp_master, cp_table, cp_c0,
+                    tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode):
+    """``(y, y', y'')`` of coupling ``j``: ``y' = sum T_i x_i'``,
+    ``y'' = sum (T_i x_i'' + T_i'(x_i) x_i'^2)`` (``ain``: input accelerations)."""
+    y = cp_c0[j]
+    yv = 0.0
+    ya = 0.0
+    for i in range(cp_master[j, 0]):
+        x, xv, ratio, slope, t, kind, m = coupling_term(j, i, w, v, xin, vin, cp_master,
+                                                        cp_table, tab_off, tab_len, tab_x,
+                                                        tab_y, tab_mode)
+        xa = a[m] if kind == B.END_DOF else ain[m]
+        z = table_integral(t, x, tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode)
+        if i == 0:
+            y = y + z
+            yv = ratio * xv
+            ya = ratio * xa + slope * xv * xv
+        else:
+            y += z
+            yv += ratio * xv
+            ya += ratio * xa + slope * xv * xv
+    return y, yv, ya
 
 
 @njit(cache=True, _nrt=False, inline="always")
@@ -91,13 +165,37 @@ ENDPOINT_FUNCTIONS = {B.END_DOF: "endpoint_dof", B.END_GROUND: "endpoint_ground"
                       B.END_INPUT: "endpoint_input", B.END_COUPLED: "endpoint_coupled"}
 
 
+@njit(cache=True, _nrt=False)
+def distribute_coupled(force, idx, w, xin, cp_master, cp_table, tab_off, tab_len, tab_x,
+                       tab_y, tab_mode, Q, R):
+    """A force ``F`` on the coupled coordinate ``idx`` by virtual work: ``T_i(x_i) F`` on
+    every master (a dof's generalised force, or an input's reaction)."""
+    for i in range(cp_master[idx, 0]):
+        kind = cp_master[idx, 1 + 2 * i]
+        m = cp_master[idx, 2 + 2 * i]
+        x = w[m] if kind == B.END_DOF else xin[m]
+        ratio, _ = table_lookup(cp_table[idx, i], x, tab_off, tab_len, tab_x, tab_y, tab_mode)
+        if kind == B.END_DOF:
+            Q[m] += ratio * force
+        else:
+            R[m] += ratio * force
+
+
 @njit(cache=True, _nrt=False, inline="always")
-def distribute_force(force, kind, idx, ratio, dof, Q, R):
-    """Add a force acting on one endpoint to the dof forces Q or input reactions R."""
+def distribute_force(force, kind, idx, ratio, dof, w, xin, cp_master, cp_table, tab_off,
+                     tab_len, tab_x, tab_y, tab_mode, Q, R):
+    """Add a force acting on one endpoint to the dof forces Q or input reactions R.
+
+    ``ratio, dof`` as returned by :func:`endpoint_state`; ``dof == -2`` (a coupling with
+    several terms or an input master) spreads it with :func:`distribute_coupled`.
+    """
     if dof >= 0:
         Q[dof] += ratio * force
     elif kind == B.END_INPUT:
         R[idx] += force
+    elif dof == -2:
+        distribute_coupled(force, idx, w, xin, cp_master, cp_table, tab_off, tab_len, tab_x,
+                           tab_y, tab_mode, Q, R)
 
 
 @njit(cache=True, _nrt=False, inline="always")
@@ -151,7 +249,8 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
         f = fext[el_ip[e, B.IP_N_TABLE]]
         p_ext += f * vb
         F[e] = f
-        distribute_force(f, b_kind, eb_idx[e], rb, db, Q, R)
+        distribute_force(f, b_kind, eb_idx[e], rb, db, w, xin, cp_master, cp_table, tab_off,
+                         tab_len, tab_x, tab_y, tab_mode, Q, R)
         return p_ext, p_diss, p_par, energy
     u = pb - pa
     du = vb - va
@@ -204,8 +303,10 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
             f = -c * du
             p_diss += damper_power(du, c)
     F[e] = f
-    distribute_force(f, b_kind, eb_idx[e], rb, db, Q, R)
-    distribute_force(-f, a_kind, ea_idx[e], ra, da, Q, R)
+    distribute_force(f, b_kind, eb_idx[e], rb, db, w, xin, cp_master, cp_table, tab_off,
+                         tab_len, tab_x, tab_y, tab_mode, Q, R)
+    distribute_force(-f, a_kind, ea_idx[e], ra, da, w, xin, cp_master, cp_table, tab_off,
+                     tab_len, tab_x, tab_y, tab_mode, Q, R)
     return p_ext, p_diss, p_par, energy
 
 

@@ -22,7 +22,8 @@ __all__ = [
     "SPRING_DAMPER", "GAP_CONTACT", "COULOMB_FRICTION", "EXTERNAL_FORCE", "ELEMENT_TYPES",
     "END_DOF", "END_GROUND", "END_INPUT", "END_COUPLED",
     "HERTZ_NONE", "HERTZ_POINT", "HERTZ_TABLE",
-    "N_FLOAT", "N_INT",
+    "N_FLOAT", "N_INT", "MAX_COUPLING_TERMS", "CP_N_TERMS", "CP_WIDTH", "cp_kind_col",
+    "cp_idx_col",
 ]
 
 # --- element type codes ------------------------------------------------------------
@@ -44,6 +45,26 @@ END_DOF = 0
 END_GROUND = 1
 END_INPUT = 2
 END_COUPLED = 3
+
+# --- coupled coordinates ------------------------------------------------------------------
+#: most terms of one coupling ``y = offset + sum_i Y_i(x_i)``
+MAX_COUPLING_TERMS = 6
+#: ``cp_master[j, CP_N_TERMS]`` = number of terms of coupling j; term i's master is
+#: ``(cp_master[j, 1 + 2 i], cp_master[j, 2 + 2 i])`` = (END_DOF or END_INPUT, index) and its
+#: ratio table ``cp_table[j, i]``
+CP_N_TERMS = 0
+CP_WIDTH = 1 + 2 * MAX_COUPLING_TERMS
+
+
+def cp_kind_col(i):
+    """Column of ``cp_master`` holding the endpoint kind of term ``i``."""
+    return 1 + 2 * i
+
+
+def cp_idx_col(i):
+    """Column of ``cp_master`` holding the index of term ``i``'s master."""
+    return 2 + 2 * i
+
 
 # --- Hertz laws ------------------------------------------------------------------------
 HERTZ_NONE = 0    #: linear contact spring k (possibly position dependent)

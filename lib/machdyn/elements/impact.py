@@ -31,9 +31,11 @@ inside the compiled kernel); not wired into the assembly yet.
 """
 from __future__ import annotations
 
+import numpy as np
 from numba import njit
 
-__all__ = ["adams_step", "adams_step_slope", "adams_step_integral", "adams_impact",
+__all__ = ["adams_step", "adams_step_slope", "adams_step_integral", "adams_step_profile",
+           "adams_impact",
            "impact_contact_force",
            "impact_damping_coefficient", "impact_stiffness_si"]
 
@@ -92,6 +94,29 @@ def adams_step_integral(x, x0, h0, x1, h1):
         return h0 * span + 0.5 * (h1 - h0) * span + h1 * (x - x1)
     d = (x - x0) / span
     return h0 * (x - x0) + (h1 - h0) * span * d * d * d * (1.0 - 0.5 * d)
+
+
+@njit(cache=True)
+def adams_step_profile(x, x0, h0, x1, h1):
+    """Integral, value and slope of ``STEP(x, x0, h0, x1, h1)`` at every ``x`` of an array.
+
+    For a speed ramp ``omega(t) = STEP(t, t0, omega0, t1, omega1)`` these are the angle
+    increment ``\\int_{t0}^{t} omega``, the speed and the angular acceleration
+    (:func:`adams_step_integral`, :func:`adams_step`, :func:`adams_step_slope`).
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray, numpy.ndarray)
+    """
+    n = x.shape[0]
+    integral = np.empty(n)
+    value = np.empty(n)
+    slope = np.empty(n)
+    for i in range(n):
+        integral[i] = adams_step_integral(x[i], x0, h0, x1, h1)
+        value[i] = adams_step(x[i], x0, h0, x1, h1)
+        slope[i] = adams_step_slope(x[i], x0, h0, x1, h1)
+    return integral, value, slope
 
 
 @njit(cache=True)
@@ -197,3 +222,48 @@ def impact_stiffness_si(stiffness_adams, exponent, *, length_unit_m=1e-3, force_
         ``k`` in N/m^e.
     """
     return float(stiffness_adams) * float(force_unit_n) / float(length_unit_m) ** float(exponent)
+
+
+@njit(cache=True)
+def impact_element_force(penetration, penetration_rate, stiffness, exponent, cmax, depth, q):
+    """The ``impact`` element's contact law: force, energy and dissipated power.
+
+    ``F = max(0, k delta^e + c delta_dot)`` while ``delta > 0`` (0 when separated, never
+    adhesive), with the ADAMS IMPACT damping ``c = STEP(delta, 0, 0, d, cmax)``
+    (:func:`impact_contact_force`) or, if ``q > 0``, ``c = q k_t`` with the tangent
+    stiffness ``k_t = e k delta^(e-1)`` (stiffness-proportional damping as in paper 1).
+
+    Parameters
+    ----------
+    penetration : float
+        ``delta`` [m] (> 0 in contact).
+    penetration_rate : float
+        ``d delta/dt`` [m/s].
+    stiffness : float
+        ``k`` [N/m^e].
+    exponent : float
+        ``e`` (>= 1).
+    cmax, depth : float
+        ADAMS damping: ``c_max`` [N s/m] reached at penetration ``d`` [m] (> 0).
+    q : float
+        Damping time constant [s] (``c = q k_t``); 0 selects the ADAMS ramp.
+
+    Returns
+    -------
+    (float, float, float)
+        Compressive force ``F >= 0`` [N], potential energy ``k delta^(e+1)/(e+1)`` [J] and
+        dissipated power ``(F - k delta^e) delta_dot`` [W] (>= 0: the damping force, or,
+        where the clip at 0 acts, the elastic force the separating contact gives up).
+    """
+    if penetration <= 0.0:
+        return 0.0, 0.0, 0.0
+    elastic = stiffness * penetration ** exponent
+    if q > 0.0:
+        c = q * exponent * stiffness * penetration ** (exponent - 1.0)
+    else:
+        c = adams_step(penetration, 0.0, 0.0, depth, cmax)
+    force = elastic + c * penetration_rate
+    if force < 0.0:
+        force = 0.0
+    energy = elastic * penetration / (exponent + 1.0)
+    return force, energy, (force - elastic) * penetration_rate

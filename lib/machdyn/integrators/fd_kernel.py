@@ -37,13 +37,12 @@ import numpy as np
 from numba import njit
 
 from machdyn.elements import base as B
-from machdyn.elements._tables import table_integral, table_lookup
-from machdyn.elements.assembly import assemble_forces
+from machdyn.elements.assembly import assemble_forces, coupled_outputs
 from machdyn.elements.friction import coulomb_step_force
 
 __all__ = ["fd_kernel", "channel_count", "work_buffer", "WORK_ROWS"]
 
-WORK_ROWS = 14  #: rows of the kernel's scratch buffer
+WORK_ROWS = 15  #: rows of the kernel's scratch buffer
 
 
 def _invalidate_stale_cache():
@@ -148,7 +147,7 @@ def start_friction(v_init, in_v, el_type, ea_kind, ea_idx, eb_idx, Q, cap):
 
 
 @njit(cache=True, _nrt=False)
-def fd_kernel(dt, n_samples, block, mass, w_init, v_init, in_x, in_v, ext_f,
+def fd_kernel(dt, n_samples, block, mass, w_init, v_init, in_x, in_v, in_a, ext_f,
               el_type, ea_kind, ea_idx, eb_kind, eb_idx, el_fp, el_ip,
               cp_master, cp_table, cp_c0,
               tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode, out, work):
@@ -166,8 +165,10 @@ def fd_kernel(dt, n_samples, block, mass, w_init, v_init, in_x, in_v, ext_f,
         Mass or inertia of each dof [kg or kg m^2].
     w_init, v_init : numpy.ndarray
         Initial positions and velocities.
-    in_x, in_v : numpy.ndarray
-        Prescribed input positions/velocities, shape ``(n_inputs, n_samples + 1)``.
+    in_x, in_v, in_a : numpy.ndarray
+        Prescribed input positions/velocities/accelerations, shape
+        ``(n_inputs, n_samples + 1)`` (the accelerations only enter the output ``y''`` of a
+        coupling over an input).
     ext_f : numpy.ndarray
         External force signals, shape ``(n_signals, n_samples + 1)`` [N].
     el_type ... tab_mode : numpy.ndarray
@@ -208,6 +209,7 @@ def fd_kernel(dt, n_samples, block, mass, w_init, v_init, in_x, in_v, ext_f,
     acc = work[11]
     wm1 = work[12]
     wm2 = work[13]
+    ain = work[14]
     for i in range(n_dof):
         w[i] = w_init[i]
     for i in range(n_ch):
@@ -243,6 +245,7 @@ def fd_kernel(dt, n_samples, block, mass, w_init, v_init, in_x, in_v, ext_f,
         for j in range(n_in):
             xin[j] = in_x[j, k]
             vin[j] = in_v[j, k]
+            ain[j] = in_a[j, k]
         for j in range(n_ext):
             fext[j] = ext_f[j, k]
         p_ext, p_d, p_par, e_pot = assemble_forces(
@@ -276,13 +279,12 @@ def fd_kernel(dt, n_samples, block, mass, w_init, v_init, in_x, in_v, ext_f,
                 c += 1
             c = 3 * n_dof
             for j in range(n_cp):
-                mdof = cp_master[j]
-                t = cp_table[j]
-                ratio, slope = table_lookup(t, w[mdof], tab_off, tab_len, tab_x, tab_y, tab_mode)
-                acc[c + j] += cp_c0[j] + table_integral(t, w[mdof], tab_off, tab_len, tab_x,
-                                                        tab_y, tab_z, tab_mode)
-                acc[c + n_cp + j] += ratio * v[mdof]
-                acc[c + 2 * n_cp + j] += ratio * a[mdof] + slope * v[mdof] * v[mdof]
+                y, yv, ya = coupled_outputs(j, w, v, a, xin, vin, ain, cp_master, cp_table,
+                                            cp_c0, tab_off, tab_len, tab_x, tab_y, tab_z,
+                                            tab_mode)
+                acc[c + j] += y
+                acc[c + n_cp + j] += yv
+                acc[c + 2 * n_cp + j] += ya
             c += 3 * n_cp
             for e in range(n_el):
                 acc[c + e] += F[e]

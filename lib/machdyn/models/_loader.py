@@ -9,10 +9,11 @@ from types import MappingProxyType
 import numpy as np
 
 from machdyn.errors import MachdynInputError
-from machdyn.models.laws import (AngleTableLaw, ConstantLaw, FunctionLaw, HarmonicLaw,
-                                 TimeTableLaw)
-from machdyn.models.model import (ELEMENT_PARAMS, GROUND, Coupling, Dof, Element, Input, Model,
-                                  PositionTable)
+from machdyn.models.laws import (AngleTableLaw, ConstantLaw, ConstantSpeedLaw, FunctionLaw,
+                                 HarmonicLaw, SpeedRampLaw, TimeTableLaw)
+from machdyn.elements.base import MAX_COUPLING_TERMS
+from machdyn.models.model import (ELEMENT_PARAMS, GROUND, Coupling, CouplingTerm, Dof, Element,
+                                  Input, Model, PositionTable, periodic_table_mismatch)
 from machdyn.params import Tabulated, load_table, load_yaml
 from machdyn.units import si_unit, to_si
 
@@ -85,14 +86,24 @@ def _quantity(ctx, node, dimension, field, allow_table=False):
         if not allow_table:
             raise ctx.err("this parameter cannot be tabulated", field,
                           "give a constant {value:, unit:}")
-        _check_keys(ctx, node, ("over",), ("table", "ref"), field, "table quantity")
+        _check_keys(ctx, node, ("over",), ("table", "ref", "periodic"), field, "table quantity")
         over = node["over"]
+        periodic = node.get("periodic", False)
+        if not isinstance(periodic, bool):
+            raise ctx.err(f"periodic must be true or false, got {periodic!r}",
+                          f"{field}.periodic", "write periodic: true (one period tabulated)")
         if "ref" in node:
             val = _ref(ctx, node["ref"], field)
             if not isinstance(val, Tabulated):
                 raise ctx.err(f"'{node['ref']}' is not a tabulated value", f"{field}.ref",
                               "refer to a tabulated entry (value: {x: [...], y: [...]})")
-            return PositionTable(np.asarray(val.x, float), np.asarray(val.y, float), str(over))
+            unit = ctx.value_units.get(node["ref"])
+            if unit is not None and dimension is not None and unit != si_unit(dimension):
+                raise ctx.err(f"'{node['ref']}' is in {unit}, expected {dimension} "
+                              f"({si_unit(dimension)})", f"{field}.ref",
+                              "refer to a table of the right dimension")
+            return _position_table(ctx, np.asarray(val.x, float), np.asarray(val.y, float),
+                                   str(over), periodic, field)
         tab = node.get("table")
         _check_keys(ctx, tab, ("x", "y"), (), f"{field}.table", "table")
         x = _array(ctx, tab["x"], None, f"{field}.table.x")
@@ -103,7 +114,7 @@ def _quantity(ctx, node, dimension, field, allow_table=False):
         if np.any(np.diff(x) <= 0):
             raise ctx.err("x must be strictly increasing", f"{field}.table.x",
                           "sort x and remove repeats")
-        return PositionTable(x, y, str(over))
+        return _position_table(ctx, x, y, str(over), periodic, field)
     if "ref" in node:
         _check_keys(ctx, node, ("ref",), ("scale",), field, "reference")
         val = _ref(ctx, node["ref"], field)
@@ -124,6 +135,17 @@ def _quantity(ctx, node, dimension, field, allow_table=False):
                  field=f"{field}.value")
 
 
+def _position_table(ctx, x, y, over, periodic, field):
+    """A :class:`PositionTable`; a periodic one must have equal end values."""
+    if periodic:
+        why = periodic_table_mismatch(x, y)
+        if why:
+            raise ctx.err(why, f"{field}.periodic",
+                          "tabulate exactly one period (last x - first x) with the last value "
+                          "equal to the first, or drop periodic: true")
+    return PositionTable(x, y, over, bool(periodic))
+
+
 def _array(ctx, node, dimension, field):
     _check_keys(ctx, node, ("values", "unit"), (), field, "array")
     return np.atleast_1d(np.asarray(to_si(node["values"], str(node["unit"]),
@@ -142,7 +164,8 @@ def _ref(ctx, sym, field):
 
 
 def _law(ctx, node, value_dim, field):
-    laws = ("constant", "harmonic", "table", "cam_table", "function", "recorded")
+    laws = ("constant", "harmonic", "table", "cam_table", "function", "recorded",
+            "constant_speed", "speed_ramp")
     if not isinstance(node, dict) or "law" not in node:
         raise ctx.err("missing value for 'law'", f"{field}.law", f"use one of {', '.join(laws)}")
     law = node["law"]
@@ -181,6 +204,28 @@ def _law(ctx, node, value_dim, field):
                                               f"{field}.speed"),
                              _quantity(ctx, node["start_angle"], "angle", f"{field}.start_angle")
                              if "start_angle" in node else 0.0)
+    if law in ("constant_speed", "speed_ramp"):
+        if value_dim != "angle":
+            raise ctx.err(f"law {law} drives a rotational coordinate (an angle)", f"{field}.law",
+                          "use it for a rotational input (kind: rotational)")
+        start = _quantity(ctx, node["start_angle"], "angle", f"{field}.start_angle") \
+            if "start_angle" in node else 0.0
+        if law == "constant_speed":
+            _check_keys(ctx, node, ("law", "speed"), ("start_angle",), field,
+                        "constant_speed law")
+            return ConstantSpeedLaw(_quantity(ctx, node["speed"], "angular_velocity",
+                                              f"{field}.speed"), start)
+        _check_keys(ctx, node, ("law", "speed_start", "speed_end", "t_start", "t_end"),
+                    ("start_angle",), field, "speed_ramp law")
+        t0 = _quantity(ctx, node["t_start"], "time", f"{field}.t_start")
+        t1 = _quantity(ctx, node["t_end"], "time", f"{field}.t_end")
+        if not t1 > t0:
+            raise ctx.err(f"t_end ({t1} s) must be after t_start ({t0} s)", f"{field}.t_end",
+                          "give the end of the speed ramp after its start")
+        return SpeedRampLaw(_quantity(ctx, node["speed_start"], "angular_velocity",
+                                      f"{field}.speed_start"),
+                            _quantity(ctx, node["speed_end"], "angular_velocity",
+                                      f"{field}.speed_end"), t0, t1, start)
     if law == "function":
         _check_keys(ctx, node, ("law", "function"), ("args",), field, "function law")
         target = str(node["function"])
@@ -399,6 +444,74 @@ def _element(ctx, node, i, parts, all_ids):
     return Element(eid, typ, a, b, MappingProxyType(p))
 
 
+#: dimension of a coupling ratio T = dy/dx: (kind of y, kind of x) -> dimension
+_RATIO_DIM = {("translational", "translational"): "dimensionless",
+              ("rotational", "rotational"): "dimensionless",
+              ("translational", "rotational"): "length_per_angle",
+              ("rotational", "translational"): "angle_per_length"}
+
+
+def _coupling_term(ctx, node, field, kind, masters, cid):
+    """One term ``{master, ratio, reference}`` of a coupling -> :class:`CouplingTerm`."""
+    master = node.get("master") if isinstance(node, dict) else None
+    if master not in masters:
+        raise ctx.err(f"coupling '{cid}' refers to unknown dof '{master}' (nor an input)",
+                      f"{field}.master", f"use one of the dofs or inputs: "
+                                         f"{', '.join(sorted(masters)) or 'none'}")
+    master = str(master)
+    mkind = masters[master]
+    dim = _RATIO_DIM[(kind, mkind)]
+    rnode = node["ratio"]
+    ratio = _quantity(ctx, rnode, dim, f"{field}.ratio", allow_table=True)
+    if isinstance(ratio, PositionTable):
+        if ratio.over != master:
+            raise ctx.err(f"ratio table must be over the master '{master}'",
+                          f"{field}.ratio.over", f"write over: {master}")
+        rx, ry, periodic = ratio.x, ratio.y, ratio.periodic
+    else:
+        rx, ry, periodic = np.array([0.0, 1.0]), np.array([ratio, ratio]), False
+    ref = _quantity(ctx, node["reference"], _POS_DIM[mkind], f"{field}.reference") \
+        if "reference" in node else 0.0
+    return CouplingTerm(master, rx, ry, ref, periodic)
+
+
+def _coupling(ctx, d, i, dofs, inputs):
+    """A coupling: the single-master form (master, ratio, reference) or ``terms:``."""
+    f = f"couplings[{i}]"
+    masters = {x.id: x.kind for x in list(dofs) + list(inputs)}
+    if isinstance(d, dict) and "terms" in d:
+        _check_keys(ctx, d, ("id", "terms"), ("kind", "offset", "description", "notes"), f,
+                    "coupling")
+        nodes = d["terms"]
+        if not isinstance(nodes, list) or not nodes:
+            raise ctx.err("terms must be a non-empty list", f"{f}.terms",
+                          "write terms: [{master: <dof or input>, ratio: ...}, ...]")
+        if len(nodes) > MAX_COUPLING_TERMS:
+            raise ctx.err(f"{len(nodes)} terms, at most {MAX_COUPLING_TERMS} are supported",
+                          f"{f}.terms", "combine terms over the same master")
+        for j, t in enumerate(nodes):
+            _check_keys(ctx, t, ("master", "ratio"), ("reference", "description", "notes"),
+                        f"{f}.terms[{j}]", "coupling term")
+    else:
+        _check_keys(ctx, d, ("id", "master", "ratio"), ("kind", "offset", "reference",
+                                                        "description", "notes"), f, "coupling")
+        nodes = None
+    kind = d.get("kind", "translational")
+    if kind not in _KINDS:
+        raise ctx.err(f"unknown coupling kind {kind!r}", f"{f}.kind",
+                      "use translational or rotational")
+    if nodes is None:
+        terms = [_coupling_term(ctx, d, f, kind, masters, d["id"])]
+    else:
+        terms = [_coupling_term(ctx, t, f"{f}.terms[{j}]", kind, masters, d["id"])
+                 for j, t in enumerate(nodes)]
+    offset = _quantity(ctx, d["offset"], _POS_DIM[kind], f"{f}.offset") \
+        if "offset" in d else 0.0
+    t0 = terms[0]
+    return Coupling(str(d["id"]), t0.master, t0.ratio_x, t0.ratio, offset, t0.reference, kind,
+                    t0.periodic, tuple(terms[1:]))
+
+
 def load_model(path) -> Model:
     """Load and validate a model file.
 
@@ -453,32 +566,8 @@ def load_model(path) -> Model:
                           "use translational or rotational")
         inputs.append(Input(str(d["id"]), kind, _law(ctx, d["motion"], _POS_DIM[kind],
                                                      f"{f}.motion")))
-    dof_ids = {d.id for d in dofs}
-    couplings = []
-    for i, d in enumerate(doc.get("couplings") or []):
-        f = f"couplings[{i}]"
-        _check_keys(ctx, d, ("id", "master", "ratio"), ("kind", "offset", "reference",
-                                                        "description", "notes"), f, "coupling")
-        if d["master"] not in dof_ids:
-            raise ctx.err(f"coupling '{d['id']}' refers to unknown dof '{d['master']}'",
-                          f"{f}.master", f"use one of the dofs: {', '.join(sorted(dof_ids))}")
-        kind = d.get("kind", "translational")
-        master_kind = next(x.kind for x in dofs if x.id == d["master"])
-        ratio = _quantity(ctx, d["ratio"], None, f"{f}.ratio", allow_table=True) \
-            if isinstance(d["ratio"], dict) else _quantity(ctx, d["ratio"], "dimensionless",
-                                                           f"{f}.ratio")
-        if isinstance(ratio, PositionTable):
-            if ratio.over != d["master"]:
-                raise ctx.err(f"ratio table must be over the master '{d['master']}'",
-                              f"{f}.ratio.over", f"write over: {d['master']}")
-            rx, ry = ratio.x, ratio.y
-        else:
-            rx, ry = np.array([0.0, 1.0]), np.array([ratio, ratio])
-        offset = _quantity(ctx, d["offset"], _POS_DIM[kind], f"{f}.offset") \
-            if "offset" in d else 0.0
-        ref = _quantity(ctx, d["reference"], _POS_DIM[master_kind], f"{f}.reference") \
-            if "reference" in d else 0.0
-        couplings.append(Coupling(str(d["id"]), str(d["master"]), rx, ry, offset, ref, kind))
+    couplings = [_coupling(ctx, d, i, dofs, inputs)
+                 for i, d in enumerate(doc.get("couplings") or [])]
     parts = (dofs, inputs, couplings)
     all_ids = {x.id for grp in parts for x in grp} | {GROUND}
     elements = [_element(ctx, e, i, parts, all_ids)

@@ -13,7 +13,7 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 __all__ = ["Law", "ConstantLaw", "HarmonicLaw", "TimeTableLaw", "AngleTableLaw",
-           "FunctionLaw"]
+           "FunctionLaw", "ConstantSpeedLaw", "SpeedRampLaw"]
 
 
 class Law:
@@ -136,3 +136,60 @@ class FunctionLaw(Law):
         if not (isinstance(res, tuple) and len(res) == 3):
             raise TypeError(f"{self.target} must return (value, velocity, acceleration)")
         return tuple(np.asarray(r, float) * np.ones_like(t) for r in res)
+
+
+@dataclass(frozen=True)
+class ConstantSpeedLaw(Law):
+    """A shaft turning at constant speed: ``theta(t) = start_angle + speed t``.
+
+    Attributes
+    ----------
+    speed_rad_s : float
+        Angular velocity omega [rad/s].
+    start_angle_rad : float
+        Angle at t = 0 [rad].
+    """
+
+    speed_rad_s: float
+    start_angle_rad: float = 0.0
+
+    def evaluate(self, t_s):
+        t = np.asarray(t_s, float)
+        return (self.start_angle_rad + self.speed_rad_s * t, np.full_like(t, self.speed_rad_s),
+                np.zeros_like(t))
+
+
+@dataclass(frozen=True)
+class SpeedRampLaw(Law):
+    """A shaft run up with the ADAMS STEP: ``omega(t) = STEP(t, t0, omega0, t1, omega1)``.
+
+    ``omega(t) = omega0 + (omega1 - omega0) D^2 (3 - 2 D)``, ``D = (t - t0)/(t1 - t0)``
+    (held outside ``[t0, t1]``), the angle its exact integral from t = 0,
+    ``theta(t) = start_angle + \\int_0^t omega`` (:func:`machdyn.elements.impact.adams_step`
+    and its integral; paper 3 starts its input shaft with ``STEP(time, 0, 0, 1, 157)``).
+
+    Attributes
+    ----------
+    speed_start_rad_s, speed_end_rad_s : float
+        omega0, omega1 [rad/s].
+    t_start_s, t_end_s : float
+        t0 < t1 [s].
+    start_angle_rad : float
+        Angle at t = 0 [rad].
+    """
+
+    speed_start_rad_s: float
+    speed_end_rad_s: float
+    t_start_s: float
+    t_end_s: float
+    start_angle_rad: float = 0.0
+
+    def evaluate(self, t_s):
+        from machdyn.elements.impact import adams_step_integral, adams_step_profile
+        t = np.asarray(t_s, float)
+        args = (self.t_start_s, self.speed_start_rad_s, self.t_end_s, self.speed_end_rad_s)
+        flat = np.ascontiguousarray(np.atleast_1d(t).ravel())
+        integral, omega, alpha = adams_step_profile(flat, *args)
+        # the integral runs from t0; the angle from t = 0
+        theta = self.start_angle_rad + integral - adams_step_integral(0.0, *args)
+        return (theta.reshape(t.shape), omega.reshape(t.shape), alpha.reshape(t.shape))

@@ -59,21 +59,25 @@ def _coord_value(cm, kind, idx, w, xin):
         return xin[idx]
     if kind == B.END_GROUND:
         return 0.0
-    from machdyn.elements._tables import table_integral
-    off, ln, tx, ty, tz, tm = cm.tables
-    m = cm.cp_master[idx]
-    return cm.cp_c0[idx] + table_integral.py_func(int(cm.cp_table[idx]), float(w[m]),
-                                                   off, ln, tx, ty, tz, tm)
+    from machdyn.elements.assembly import endpoint_coupled
+    zeros = np.zeros(max(w.size, np.size(xin), 1))
+    return endpoint_coupled.py_func(int(idx), w, zeros, xin, zeros, cm.cp_master, cm.cp_table,
+                                    cm.cp_c0, *cm.tables)[0]
 
 
-def _jacobian(cm, kind, idx, w):
+def _jacobian(cm, kind, idx, w, xin=None):
+    """d(coordinate)/d(dofs): 1 for a dof, ``T_i(x_i)`` on each dof master of a coupling
+    (input masters are prescribed: no column)."""
     n = cm.mass.size
     j = np.zeros(n)
     if kind == B.END_DOF:
         j[idx] = 1.0
     elif kind == B.END_COUPLED:
-        m = cm.cp_master[idx]
-        j[m] = _lookup(cm, cm.cp_table[idx], w[m])[0]
+        for i in range(int(cm.cp_master[idx, B.CP_N_TERMS])):
+            if cm.cp_master[idx, B.cp_kind_col(i)] != B.END_DOF:
+                continue
+            m = cm.cp_master[idx, B.cp_idx_col(i)]
+            j[m] += _lookup(cm, cm.cp_table[idx, i], w[m])[0]
     return j
 
 

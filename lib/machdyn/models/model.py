@@ -18,13 +18,13 @@ from typing import Any, Mapping
 import numpy as np
 
 from machdyn.elements import base as B
-from machdyn.elements._tables import build_tables
+from machdyn.elements._tables import HELD, PERIODIC, build_tables
 from machdyn.elements.hertz import series_force_deflection_table
 from machdyn.errors import MachdynInputError
 from machdyn.models.laws import Law
 
-__all__ = ["Dof", "Input", "Coupling", "Element", "PositionTable", "Model", "CompiledModel",
-           "ELEMENT_PARAMS"]
+__all__ = ["Dof", "Input", "Coupling", "CouplingTerm", "Element", "PositionTable", "Model",
+           "CompiledModel", "ELEMENT_PARAMS", "periodic_table_mismatch"]
 
 GROUND = "ground"
 
@@ -52,11 +52,32 @@ class PositionTable:
         Parameter values at the nodes (SI).
     over : str
         Id of the coordinate (a dof, an input or a coupled coordinate).
+    periodic : bool
+        The nodes cover exactly one period ``x[-1] - x[0]`` (equal end values) and the
+        table repeats (:data:`machdyn.elements._tables.PERIODIC`); else held outside.
     """
 
     x: np.ndarray
     y: np.ndarray
     over: str
+    periodic: bool = False
+
+
+def periodic_table_mismatch(x, y, rtol=1e-9):
+    """Why ``(x, y)`` cannot be a periodic table (``None`` if it can).
+
+    One period is tabulated: at least two nodes, and the values at both ends must agree
+    (to ``rtol`` of the largest ``|y|``), or the lookups would jump at every period.
+    """
+    x = np.asarray(x, float)
+    y = np.asarray(y, float)
+    if x.size < 2 or not x[-1] > x[0]:
+        return "a periodic table needs at least two increasing nodes (one period)"
+    scale = max(float(np.max(np.abs(y))), 1e-300)
+    if abs(y[-1] - y[0]) > rtol * scale:
+        return (f"the values at both ends of a periodic table differ ({y[0]:.9g} at "
+                f"{x[0]:.9g}, {y[-1]:.9g} at {x[-1]:.9g})")
+    return None
 
 
 @dataclass(frozen=True)
@@ -102,22 +123,54 @@ class Input:
 
 
 @dataclass(frozen=True)
-class Coupling:
-    """A coupled (massless, virtual) coordinate ``y = Y(x)``, ``T = dY/dx`` tabulated.
+class CouplingTerm:
+    """One term ``Y_i(x_i) = \\int_{reference}^{x_i} T_i(s) ds`` of a coupled coordinate.
 
-    ``Y(x) = offset + \\int_{reference}^{x} T(s) ds`` (exact integral of the
-    piecewise-linear T), so ``dY/dx`` equals ``T`` exactly (energy consistent).
+    Attributes
+    ----------
+    master : str
+        A dof or a prescribed input.
+    ratio_x, ratio : numpy.ndarray
+        Nodes of ``T_i(x)`` (a constant ratio is two equal nodes).
+    reference : float
+        Lower limit of the integral (SI of the master).
+    periodic : bool
+        ``T_i`` repeats with period ``ratio_x[-1] - ratio_x[0]`` (a cam over a disc angle).
+    """
+
+    master: str
+    ratio_x: np.ndarray
+    ratio: np.ndarray
+    reference: float = 0.0
+    periodic: bool = False
+
+
+@dataclass(frozen=True)
+class Coupling:
+    """A coupled (massless, virtual) coordinate ``y = offset + sum_i Y_i(x_i)``.
+
+    ``Y_i(x) = \\int_{reference_i}^{x} T_i(s) ds`` (exact integral of the piecewise-linear
+    ``T_i``, periodic or held outside its nodes), so ``dy/dx_i = T_i`` exactly (energy
+    consistent). The first term is given by ``master, ratio_x, ratio, reference,
+    periodic`` (the single-master form of paper 1's ``y2``); further terms by
+    ``extra_terms``. A master is a dof or a prescribed input; a force ``F`` on ``y``
+    acts on each dof master as ``T_i F`` (virtual work) and adds ``T_i F`` to an input
+    master's reaction.
 
     Attributes
     ----------
     id, master : str
-        Coordinate id and the dof it follows.
+        Coordinate id and the master of the first term.
     ratio_x, ratio : numpy.ndarray
-        Nodes of ``T(x)`` (a constant ratio is two equal nodes).
+        Nodes of ``T_0(x)``.
     offset, reference : float
-        ``Y(reference) = offset``.
+        ``y = offset`` when every master is at its term's reference.
     kind : str
         Kind of the coupled coordinate (``translational``/``rotational``).
+    periodic : bool
+        ``T_0`` is periodic.
+    extra_terms : tuple of CouplingTerm
+        Terms 1.. (at most ``MAX_COUPLING_TERMS - 1``).
     """
 
     id: str
@@ -127,6 +180,19 @@ class Coupling:
     offset: float = 0.0
     reference: float = 0.0
     kind: str = "translational"
+    periodic: bool = False
+    extra_terms: tuple = ()
+
+    @property
+    def terms(self) -> tuple:
+        """Every term, the first one included (:class:`CouplingTerm`)."""
+        return (CouplingTerm(self.master, self.ratio_x, self.ratio, self.reference,
+                             self.periodic),) + tuple(self.extra_terms)
+
+    @property
+    def masters(self) -> tuple:
+        """The master coordinate of every term."""
+        return tuple(t.master for t in self.terms)
 
 
 @dataclass(frozen=True)
@@ -341,12 +407,30 @@ class Model:
                                         fix="give a positive mass (kg) or inertia (kg*m^2)")
         dof_ids = {d.id for d in self.dofs}
         coords = set(self.coordinate_ids)
+        masters_ok = dof_ids | {i.id for i in self.inputs}
         for i, c in enumerate(self.couplings):
-            if c.master not in dof_ids:
+            terms = c.terms
+            if len(terms) > B.MAX_COUPLING_TERMS:
                 raise MachdynInputError(
-                    f"coupling '{c.id}' refers to unknown dof '{c.master}'", file=src,
-                    field=f"couplings[{i}].master",
-                    fix=f"use one of the dofs: {', '.join(sorted(dof_ids))}")
+                    f"coupling '{c.id}' has {len(terms)} terms, at most "
+                    f"{B.MAX_COUPLING_TERMS} are supported", file=src,
+                    field=f"couplings[{i}].terms", fix="combine terms over the same master")
+            for j, t in enumerate(terms):
+                fld = f"couplings[{i}].master" if not c.extra_terms \
+                    else f"couplings[{i}].terms[{j}].master"
+                if t.master not in masters_ok:
+                    raise MachdynInputError(
+                        f"coupling '{c.id}' refers to unknown dof '{t.master}'", file=src,
+                        field=fld, fix=f"use one of the dofs or inputs: "
+                                       f"{', '.join(sorted(masters_ok))}")
+                if t.periodic:
+                    why = periodic_table_mismatch(t.ratio_x, t.ratio)
+                    if why:
+                        raise MachdynInputError(
+                            f"coupling '{c.id}': {why}", file=src,
+                            field=fld.replace(".master", ".ratio"),
+                            fix="tabulate exactly one period with the last value equal to "
+                                "the first (or drop periodic: true)")
         el_ids = [e.id for e in self.elements]
         for i, e in enumerate(self.elements):
             f = f"elements[{i}]"
@@ -371,6 +455,13 @@ class Model:
                     raise MachdynInputError(
                         f"table of '{key}' is over unknown coordinate '{val.over}'", file=src,
                         field=f"{f}.{key}.over", fix=f"use one of: {', '.join(sorted(coords))}")
+                if isinstance(val, PositionTable) and val.periodic:
+                    why = periodic_table_mismatch(val.x, val.y)
+                    if why:
+                        raise MachdynInputError(
+                            f"{e.type} '{e.id}', {key}: {why}", file=src, field=f"{f}.{key}",
+                            fix="tabulate exactly one period with the last value equal to "
+                                "the first (or drop periodic: true)")
             if e.type == "coulomb_friction":
                 if e.b not in dof_ids or (e.a != GROUND and e.a not in
                                           {i.id for i in self.inputs}):
@@ -462,13 +553,20 @@ class CompiledModel:
             tables.append((np.asarray(x, float), np.asarray(y, float), mode))
             return len(tables) - 1
 
-        cp_master = np.array([dof_index[c.master] for c in model.couplings], np.int64)
-        cp_table = np.zeros(len(model.couplings), np.int64)
-        cp_c0 = np.zeros(len(model.couplings))
+        n_cp = len(model.couplings)
+        cp_master = np.zeros((n_cp, B.CP_WIDTH), np.int64)
+        cp_table = np.zeros((n_cp, B.MAX_COUPLING_TERMS), np.int64)
+        cp_c0 = np.zeros(n_cp)
         for j, c in enumerate(model.couplings):
-            cp_table[j] = add_table(c.ratio_x, c.ratio, 0)
-            table_coords.append((B.END_DOF, dof_index[c.master], float(np.min(c.ratio_x)),
-                                 float(np.max(c.ratio_x))))
+            cp_master[j, B.CP_N_TERMS] = len(c.terms)
+            for i, term in enumerate(c.terms):
+                kind, idx = endpoint(term.master)
+                cp_master[j, B.cp_kind_col(i)] = kind
+                cp_master[j, B.cp_idx_col(i)] = idx
+                cp_table[j, i] = add_table(term.ratio_x, term.ratio,
+                                           PERIODIC if term.periodic else HELD)
+                table_coords.append((kind, idx, float(np.min(term.ratio_x)),
+                                     float(np.max(term.ratio_x))))
         n_el = len(model.elements)
         fp = np.zeros((n_el, B.N_FLOAT))
         ip = np.full((n_el, B.N_INT), -1, np.int64)
@@ -484,7 +582,7 @@ class CompiledModel:
         def table_param(e, val, table_col, kind_col, idx_col):
             """Store a float or a PositionTable; returns the constant part."""
             if isinstance(val, PositionTable):
-                ip[e, table_col] = add_table(val.x, val.y, 0)
+                ip[e, table_col] = add_table(val.x, val.y, PERIODIC if val.periodic else HELD)
                 kind, idx = endpoint(val.over)
                 ip[e, kind_col] = kind
                 ip[e, idx_col] = idx
@@ -567,6 +665,14 @@ class CompiledModel:
         from machdyn.elements._tables import table_integral
         off, ln, tx, ty, tz, tm = self.tables
         for j, c in enumerate(self.model.couplings):
-            self.cp_c0[j] = c.offset - table_integral.py_func(
-                int(self.cp_table[j]), c.reference, off, ln, tx, ty, tz, tm)
+            c0 = c.offset
+            for i, term in enumerate(c.terms):
+                c0 -= table_integral.py_func(int(self.cp_table[j, i]), term.reference, off, ln,
+                                             tx, ty, tz, tm)
+            self.cp_c0[j] = c0
         return self
+
+    @property
+    def n_couplings(self) -> int:
+        """Number of coupled coordinates."""
+        return int(self.cp_master.shape[0])

@@ -125,32 +125,40 @@ _INPUT_CACHE_SIZE = 16
 
 
 def _sample_law(law, t0, dt, n):
-    """(x, v) of ``law`` at ``t0 + k dt``, k = 0..n-1 (cached)."""
+    """(x, v, a) of ``law`` at ``t0 + k dt``, k = 0..n-1 (cached)."""
     key = (id(law), float(t0), float(dt))
     hit = _INPUT_CACHE.get(key)
     if hit is not None and hit[0] is law and hit[1].size >= n:
         _INPUT_CACHE.move_to_end(key)
-        return hit[1][:n], hit[2][:n]
-    x, v, _ = law.evaluate(t0 + np.arange(n) * dt)
+        return hit[1][:n], hit[2][:n], hit[3][:n]
+    x, v, a = law.evaluate(t0 + np.arange(n) * dt)
     x = np.ascontiguousarray(np.broadcast_to(np.asarray(x, float), (n,)))
     v = np.ascontiguousarray(np.broadcast_to(np.asarray(v, float), (n,)))
-    _INPUT_CACHE[key] = (law, x, v)
+    a = np.ascontiguousarray(np.broadcast_to(np.asarray(a, float), (n,)))
+    _INPUT_CACHE[key] = (law, x, v, a)
     _INPUT_CACHE.move_to_end(key)
     while len(_INPUT_CACHE) > _INPUT_CACHE_SIZE:
         _INPUT_CACHE.popitem(last=False)
-    return x, v
+    return x, v, a
+
+
+def _sample_inputs_full(cm, t0, dt, n):
+    """Input positions/velocities/accelerations and external forces at ``t0 + k dt``."""
+    n_in = len(cm.model.inputs)
+    x = np.zeros((n_in, n))
+    v = np.zeros((n_in, n))
+    a = np.zeros((n_in, n))
+    for j, inp in enumerate(cm.model.inputs):
+        x[j], v[j], a[j] = _sample_law(inp.law, t0, dt, n)
+    f = np.zeros((len(cm.ext_laws), n))
+    for j, law in enumerate(cm.ext_laws):
+        f[j] = _sample_law(law, t0, dt, n)[0]
+    return x, v, a, f
 
 
 def _sample_inputs(cm, t0, dt, n):
     """Input positions/velocities and external forces at ``t0 + k dt``, k = 0..n-1."""
-    n_in = len(cm.model.inputs)
-    x = np.zeros((n_in, n))
-    v = np.zeros((n_in, n))
-    for j, inp in enumerate(cm.model.inputs):
-        x[j], v[j] = _sample_law(inp.law, t0, dt, n)
-    f = np.zeros((len(cm.ext_laws), n))
-    for j, law in enumerate(cm.ext_laws):
-        f[j] = _sample_law(law, t0, dt, n)[0]
+    x, v, _, f = _sample_inputs_full(cm, t0, dt, n)
     return x, v, f
 
 
@@ -182,7 +190,7 @@ def _split_steps(state_times_s, t0, dt, n_samples, block):
     return steps
 
 
-def _run_fd(cm, dt, n_samples, block, xin, vin, fext, w0, v0, splits, kernel):
+def _run_fd(cm, dt, n_samples, block, xin, vin, ain, fext, w0, v0, splits, kernel):
     """The kernel over ``n_samples`` steps, restarted from (w, v) at each split step.
 
     Returns the output rows and the states (w, v) at the splits. A restart rebuilds the
@@ -191,7 +199,7 @@ def _run_fd(cm, dt, n_samples, block, xin, vin, fext, w0, v0, splits, kernel):
     in position. Splits are multiples of ``block``, so the output blocks run on seamlessly;
     the work integrals (input work, dissipated, parametric) are carried across a split.
     """
-    n_dof, n_cp = cm.mass.size, cm.cp_master.size
+    n_dof, n_cp = cm.mass.size, cm.n_couplings
     n_el, n_in = cm.el_type.size, len(cm.model.inputs)
     n_ch = channel_count(n_dof, n_cp, n_el, n_in)
     out = np.zeros((n_samples // block, n_ch))
@@ -206,6 +214,7 @@ def _run_fd(cm, dt, n_samples, block, xin, vin, fext, w0, v0, splits, kernel):
         cols = slice(start, stop + 1)
         rows = kernel(dt, n, block, cm.mass, w, v,
                          np.ascontiguousarray(xin[:, cols]), np.ascontiguousarray(vin[:, cols]),
+                         np.ascontiguousarray(ain[:, cols]),
                          np.ascontiguousarray(fext[:, cols]), *cm.arrays, seg, work)
         if rows and carry.any():
             seg[:rows, n_ch - 3:] += carry
@@ -310,16 +319,16 @@ def simulate(model, t_end_s, *, dt_s=None, output_rate_hz=None, method="fd",
                                                            n_samples, block)
     info = dict(method=method, dt_s=dt, block=block, fir_factor=fir, stability=lim,
                 t_start_s=t_start)
-    n_dof, n_cp = cm.mass.size, cm.cp_master.size
+    n_dof, n_cp = cm.mass.size, cm.n_couplings
     n_el, n_in = cm.el_type.size, len(cm.model.inputs)
     t0 = time.perf_counter()
     if method == "fd":
-        xin, vin, fext = _sample_inputs(cm, t_start, dt, n_samples + 1)
+        xin, vin, ain, fext = _sample_inputs_full(cm, t_start, dt, n_samples + 1)
         if fext.shape[0] == 0:
             fext = np.zeros((0, n_samples + 1))
         kern, info["kernel"] = select_kernel(cm, kernel)
-        out, seg_states = _run_fd(cm, dt, n_samples, block, xin, vin, fext, w0, v0, splits,
-                                  kern)
+        out, seg_states = _run_fd(cm, dt, n_samples, block, xin, vin, ain, fext, w0, v0,
+                                  splits, kern)
         if info["kernel"] == "specialised":
             mark_compiled(cm)
         if splits:
@@ -358,7 +367,8 @@ def simulate(model, t_end_s, *, dt_s=None, output_rate_hz=None, method="fd",
                      element_force=ref["element_force"], element_state=ref["element_state"],
                      input_position=ref["input_position"], input_velocity=ref["input_velocity"],
                      reaction_force=ref["reaction"])
-        parts.update(_coupled_from(cm, pos, ref["velocities"], ref["accelerations"]))
+        parts.update(_coupled_from(cm, pos, ref["velocities"], ref["accelerations"],
+                                   t_full[:n_samples]))
         if splits:
             ids = tuple(d.id for d in cm.model.dofs)
             info["states"] = [SimulationState(t_start + min(s, n_samples - 1) * dt, ids,
@@ -418,17 +428,20 @@ def _stability(cm):
     return lim
 
 
-def _coupled_from(cm, pos, vel, acc):
-    from machdyn.elements._tables import table_integral, table_lookup
-    off, ln, tx, ty, tz, tm = cm.tables
-    n_t, n_cp = pos.shape[0], cm.cp_master.size
+def _coupled_from(cm, pos, vel, acc, times_s):
+    """Coupled coordinates and their derivatives from dof histories (reference path), by
+    the kernel's own :func:`machdyn.elements.assembly.coupled_outputs`."""
+    from machdyn.elements.assembly import coupled_outputs
+    n_t, n_cp = pos.shape[0], cm.n_couplings
+    n_in = len(cm.model.inputs)
+    xin, vin, ain = (np.zeros((n_t, max(n_in, 1))) for _ in range(3))
+    for j, inp in enumerate(cm.model.inputs):
+        xin[:, j], vin[:, j], ain[:, j] = (np.broadcast_to(np.asarray(r, float), (n_t,))
+                                           for r in inp.law.evaluate(times_s))
     y, yv, ya = np.zeros((n_t, n_cp)), np.zeros((n_t, n_cp)), np.zeros((n_t, n_cp))
+    fn = coupled_outputs.py_func
     for j in range(n_cp):
-        mdof, t = cm.cp_master[j], int(cm.cp_table[j])
         for i in range(n_t):
-            x = float(pos[i, mdof])
-            ratio, slope = table_lookup.py_func(t, x, off, ln, tx, ty, tm)
-            y[i, j] = cm.cp_c0[j] + table_integral.py_func(t, x, off, ln, tx, ty, tz, tm)
-            yv[i, j] = ratio * vel[i, mdof]
-            ya[i, j] = ratio * acc[i, mdof] + slope * vel[i, mdof] ** 2
+            y[i, j], yv[i, j], ya[i, j] = fn(j, pos[i], vel[i], acc[i], xin[i], vin[i], ain[i],
+                                             cm.cp_master, cm.cp_table, cm.cp_c0, *cm.tables)
     return dict(coupled_position=y, coupled_velocity=yv, coupled_acceleration=ya)
