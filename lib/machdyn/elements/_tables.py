@@ -24,9 +24,10 @@ EXTRAPOLATED = 1  #: extrapolated with the end slopes
 PERIODIC = 2      #: one period tabulated, repeated (last x - first x = period)
 
 
-@njit(cache=True, _nrt=False, inline="always")
+@njit(cache=True, _nrt=False)
 def _wrap(tab_x, off, n, x):
-    """``(x wrapped into [x_first, x_last), number of whole periods)`` of a periodic table."""
+    """``(x wrapped into [x_first, x_last), number of whole periods)`` of a periodic table
+    (a called, not inlined, function: it keeps the inlined kernels small)."""
     x0 = tab_x[off]
     period = tab_x[off + n - 1] - x0
     turns = np.floor((x - x0) / period)

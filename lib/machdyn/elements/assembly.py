@@ -14,8 +14,11 @@ from numba import njit
 from machdyn.elements import base as B
 from machdyn.elements._tables import table_integral, table_lookup
 from machdyn.elements.friction import coulomb_capacity
-from machdyn.elements.gap import gap_penetration
+from machdyn.elements.gap import gap_penetration, one_sided_penetration
+from machdyn.elements.belt import belt_force
 from machdyn.elements.hertz import hertz_series_force
+from machdyn.elements.impact import impact_element_force
+from machdyn.elements.nonlinear_spring import polynomial_spring
 from machdyn.elements.springs import damper_power, spring_energy, spring_force
 from machdyn.elements.squeeze import squeeze_gap_damping
 
@@ -205,7 +208,8 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
     """Evaluate one non-friction element and add its force to Q / R (the element physics).
 
     This is the one place where a spring-damper, a gap contact (linear, power-law Hertz or
-    tabulated Hertz, optional squeeze film) and an external force are evaluated. Its first
+    tabulated Hertz, optional squeeze film), an impact contact (ADAMS IMPACT), a belt (two
+    spans that can go slack), a nonlinear spring and an external force are evaluated. Its first
     arguments are the element's *structure*: ``typ`` (element type code), ``a_kind`` /
     ``b_kind`` (endpoint kinds), ``k_kind`` (kind of the coordinate of a k(s) table, -1:
     constant k), ``hertz`` (HERTZ_* law) and ``squeeze`` (1: squeeze film while open). The
@@ -239,17 +243,17 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
     p_diss = 0.0
     p_par = 0.0
     energy = 0.0
-    pa, va, ra, da = endpoint_state(a_kind, ea_idx[e], w, v, xin, vin, cp_master,
+    pa, va, ra_, da = endpoint_state(a_kind, ea_idx[e], w, v, xin, vin, cp_master,
                                     cp_table, cp_c0, tab_off, tab_len, tab_x, tab_y,
                                     tab_z, tab_mode)
-    pb, vb, rb, db = endpoint_state(b_kind, eb_idx[e], w, v, xin, vin, cp_master,
+    pb, vb, rb_, db = endpoint_state(b_kind, eb_idx[e], w, v, xin, vin, cp_master,
                                     cp_table, cp_c0, tab_off, tab_len, tab_x, tab_y,
                                     tab_z, tab_mode)
     if typ == B.EXTERNAL_FORCE:
         f = fext[el_ip[e, B.IP_N_TABLE]]
         p_ext += f * vb
         F[e] = f
-        distribute_force(f, b_kind, eb_idx[e], rb, db, w, xin, cp_master, cp_table, tab_off,
+        distribute_force(f, b_kind, eb_idx[e], rb_, db, w, xin, cp_master, cp_table, tab_off,
                          tab_len, tab_x, tab_y, tab_mode, Q, R)
         return p_ext, p_diss, p_par, energy
     u = pb - pa
@@ -265,7 +269,21 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
         dkdt = slope * sv
     q = el_fp[e, B.FP_Q]
     f = 0.0
-    if typ == B.SPRING_DAMPER:
+    fa = 0.0       # force on a, if not -f (a belt's torques differ by the radii)
+    two_radii = False
+    if typ == B.BELT:
+        ra = el_fp[e, B.FP_RA]
+        rb = el_fp[e, B.FP_RB]
+        c = q * k if q > 0.0 else el_fp[e, B.FP_C]
+        net, en, pd, st = belt_force(rb * pb - ra * pa - el_fp[e, B.FP_U0], rb * vb - ra * va,
+                                     el_fp[e, B.FP_PRELOAD], k, c)
+        f = -rb * net
+        fa = ra * net
+        two_radii = True
+        energy += en
+        p_diss += pd
+        state[e] = st
+    elif typ == B.SPRING_DAMPER:
         u0 = el_fp[e, B.FP_U0]
         c = q * k if q > 0.0 else el_fp[e, B.FP_C]
         f = spring_force(u, k, u0) - c * du + el_fp[e, B.FP_PRELOAD]
@@ -273,8 +291,39 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
         p_diss += damper_power(du, c)
         d = u - u0
         p_par += 0.5 * d * d * dkdt
+    elif typ == B.IMPACT:
+        side = el_fp[e, B.FP_SIDE]
+        pen = side * u - el_fp[e, B.FP_GAP]
+        if pen > 0.0:
+            expo = el_fp[e, B.FP_EXPONENT]
+            fn, en, pd = impact_element_force(pen, side * du, k, expo, el_fp[e, B.FP_C],
+                                              el_fp[e, B.FP_DEPTH], q)
+            f = -side * fn
+            energy += en
+            p_diss += pd
+            p_par += pen ** (expo + 1.0) / (expo + 1.0) * dkdt
+            state[e] = side
+    elif typ == B.NONLINEAR_SPRING:
+        d = u - el_fp[e, B.FP_U0]
+        ft = el_ip[e, B.IP_FORCE_TABLE]
+        if ft >= 0:
+            fs, kt = table_lookup(ft, d, tab_off, tab_len, tab_x, tab_y, tab_mode)
+            en = table_integral(ft, d, tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode)
+        else:
+            fs, kt, en = polynomial_spring(d, k, el_fp[e, B.FP_K2], el_fp[e, B.FP_K3])
+        if q > 0.0:
+            c = q * kt if kt > 0.0 else 0.0
+        else:
+            c = el_fp[e, B.FP_C]
+        f = -fs - c * du
+        energy += en
+        p_diss += damper_power(du, c)
     elif typ == B.GAP_CONTACT:
-        pen = gap_penetration(u, el_fp[e, B.FP_GAP])
+        side = el_fp[e, B.FP_SIDE]
+        if side == 0.0:
+            pen = gap_penetration(u, el_fp[e, B.FP_GAP])
+        else:
+            pen = one_sided_penetration(u, side, el_fp[e, B.FP_GAP])
         if pen != 0.0:
             sgn = 1.0 if pen > 0.0 else -1.0
             if hertz == B.HERTZ_POINT:
@@ -296,16 +345,26 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
             p_diss += damper_power(du, c)
             state[e] = sgn
         elif squeeze == 1:
-            c = squeeze_gap_damping(u, du, el_fp[e, B.FP_GAP], el_fp[e, B.FP_ETA],
-                                    el_fp[e, B.FP_LEN], el_fp[e, B.FP_DIA],
-                                    el_fp[e, B.FP_HMIN], el_fp[e, B.FP_FILM_SCALE],
-                                    el_fp[e, B.FP_DAMP_SCALE])
+            if side == 0.0:
+                c = squeeze_gap_damping(u, du, el_fp[e, B.FP_GAP], el_fp[e, B.FP_ETA],
+                                        el_fp[e, B.FP_LEN], el_fp[e, B.FP_DIA],
+                                        el_fp[e, B.FP_HMIN], el_fp[e, B.FP_FILM_SCALE],
+                                        el_fp[e, B.FP_DAMP_SCALE])
+            elif side * du > 0.0:   # one-sided: the film of the approached side only
+                c = squeeze_gap_damping(side * u, side * du, 2.0 * el_fp[e, B.FP_GAP],
+                                        el_fp[e, B.FP_ETA], el_fp[e, B.FP_LEN],
+                                        el_fp[e, B.FP_DIA], el_fp[e, B.FP_HMIN],
+                                        el_fp[e, B.FP_FILM_SCALE], el_fp[e, B.FP_DAMP_SCALE])
+            else:                   # separating: cavitated
+                c = 0.0
             f = -c * du
             p_diss += damper_power(du, c)
     F[e] = f
-    distribute_force(f, b_kind, eb_idx[e], rb, db, w, xin, cp_master, cp_table, tab_off,
-                         tab_len, tab_x, tab_y, tab_mode, Q, R)
-    distribute_force(-f, a_kind, ea_idx[e], ra, da, w, xin, cp_master, cp_table, tab_off,
+    if not two_radii:
+        fa = -f
+    distribute_force(f, b_kind, eb_idx[e], rb_, db, w, xin, cp_master, cp_table, tab_off,
+                     tab_len, tab_x, tab_y, tab_mode, Q, R)
+    distribute_force(fa, a_kind, ea_idx[e], ra_, da, w, xin, cp_master, cp_table, tab_off,
                      tab_len, tab_x, tab_y, tab_mode, Q, R)
     return p_ext, p_diss, p_par, energy
 

@@ -19,7 +19,8 @@ compiled kernel and the reference (solve_ivp) path, both of which call
 from __future__ import annotations
 
 __all__ = [
-    "SPRING_DAMPER", "GAP_CONTACT", "COULOMB_FRICTION", "EXTERNAL_FORCE", "ELEMENT_TYPES",
+    "SPRING_DAMPER", "GAP_CONTACT", "COULOMB_FRICTION", "EXTERNAL_FORCE", "IMPACT", "BELT",
+    "NONLINEAR_SPRING", "ELEMENT_TYPES",
     "END_DOF", "END_GROUND", "END_INPUT", "END_COUPLED",
     "HERTZ_NONE", "HERTZ_POINT", "HERTZ_TABLE",
     "N_FLOAT", "N_INT", "MAX_COUPLING_TERMS", "CP_N_TERMS", "CP_WIDTH", "cp_kind_col",
@@ -31,6 +32,9 @@ SPRING_DAMPER = 1      #: linear or position-dependent spring + viscous damper
 GAP_CONTACT = 2        #: backlash contact (total clearance g), Hertz option, squeeze film
 COULOMB_FRICTION = 3   #: Coulomb friction with stick phase, Ff = -sign(v)(mu N + Fls)
 EXTERNAL_FORCE = 4     #: prescribed force/torque on a dof (law or table of time)
+IMPACT = 5             #: one-sided contact, ADAMS IMPACT law (k delta^e + ramped damping)
+BELT = 6               #: belt drive: two pre-loaded spans that can go slack
+NONLINEAR_SPRING = 7   #: polynomial (k1 d + k2 d^2 + k3 d^3) or tabulated spring + damper
 
 #: model-file ``type:`` name -> code
 ELEMENT_TYPES = {
@@ -38,6 +42,9 @@ ELEMENT_TYPES = {
     "gap_contact": GAP_CONTACT,
     "coulomb_friction": COULOMB_FRICTION,
     "external_force": EXTERNAL_FORCE,
+    "impact": IMPACT,
+    "belt": BELT,
+    "nonlinear_spring": NONLINEAR_SPRING,
 }
 
 # --- endpoint kinds ------------------------------------------------------------------
@@ -89,7 +96,16 @@ FP_N0 = 13          #: constant normal force N [N]
 FP_FLS = 14         #: seal friction force Fls [N]
 FP_PRELOAD = 15     #: constant preload force on b [N]
 FP_HERTZ_N = 16     #: exponent n of the power-law contact F = K d^n
-N_FLOAT = 17
+FP_EXPONENT = 17    #: impact: force exponent e of k delta^e
+FP_DEPTH = 18       #: impact: penetration d_max [m] at which the damping reaches c_max (FP_C)
+FP_SIDE = 19        #: impact / one-sided gap: +1 closes for u > clearance (FP_GAP), -1 for
+                    #: u < -clearance; 0: a two-sided gap (total clearance FP_GAP)
+FP_RA = 20          #: belt: pulley radius of a [m]
+FP_RB = 21          #: belt: pulley radius of b [m]
+FP_K2 = 22          #: nonlinear spring: k2 [N/m^2] (k1 in FP_K)
+FP_K3 = 23          #: nonlinear spring: k3 [N/m^3]
+FP_STAB = 24        #: stability scale: impact penetration / spring deflection of the tangent [m]
+N_FLOAT = 25
 
 # --- int parameter columns (el_ip) ---------------------------------------------------
 IP_K_TABLE = 0       #: table id of k(s) or -1
@@ -103,4 +119,5 @@ IP_RATIO_TABLE = 7   #: friction: table id of N/|F_ref|(s) or -1
 IP_REF_ELEMENT = 8   #: friction: element whose |force| produces the normal force, or -1
 IP_N_COORD_KIND = 9  #: friction: kind of the N/ratio table coordinate
 IP_N_COORD_IDX = 10  #: friction: index of that coordinate
-N_INT = 11
+IP_FORCE_TABLE = 11  #: nonlinear spring: table id of the force-deflection curve f(d) or -1
+N_INT = 12

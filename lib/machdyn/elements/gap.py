@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from numba import njit
 
-__all__ = ["gap_penetration", "gap_contact_force"]
+__all__ = ["gap_penetration", "one_sided_penetration", "gap_contact_force"]
 
 
 @njit(cache=True)
@@ -38,6 +38,31 @@ def gap_penetration(u, clearance_total):
         return u - half
     if u < -half:
         return u + half
+    return 0.0
+
+
+@njit(cache=True)
+def one_sided_penetration(u, side, clearance):
+    """Signed penetration of a one-sided contact with a free clearance [m].
+
+    Parameters
+    ----------
+    u : float
+        Relative displacement ``w_b - w_a`` [m].
+    side : float
+        ``+1``: closes when ``u > clearance``; ``-1``: when ``u < -clearance``.
+    clearance : float
+        Free gap before contact [m] (>= 0).
+
+    Returns
+    -------
+    float
+        ``side (side u - clearance)`` while that is closed (``side u > clearance``), else 0:
+        the same sign convention as :func:`gap_penetration` (positive on the + side).
+    """
+    pen = side * u - clearance
+    if pen > 0.0:
+        return side * pen
     return 0.0
 
 

@@ -41,7 +41,8 @@ class _System:
         self.ext = list(cm.ext_laws)
         self.arrays = cm.arrays
         self.fric = [e for e in range(self.n_el) if cm.el_type[e] == B.COULOMB_FRICTION]
-        self.gaps = [e for e in range(self.n_el) if cm.el_type[e] == B.GAP_CONTACT]
+        self.gaps = [e for e in range(self.n_el)
+                     if cm.el_type[e] in (B.GAP_CONTACT, B.IMPACT)]
         self.Q = np.zeros(self.n)
         self.R = np.zeros(max(self.n_in, 1))
         self.F = np.zeros(self.n_el)
@@ -118,6 +119,8 @@ class _System:
         args = (w, v, xin, vin, cm.cp_master, cm.cp_table, cm.cp_c0) + tuple(cm.tables)
         pa = _ENDPOINT(cm.ea_kind[e], cm.ea_idx[e], *args)[0]
         pb = _ENDPOINT(cm.eb_kind[e], cm.eb_idx[e], *args)[0]
+        if cm.el_fp[e, B.FP_SIDE] != 0.0:   # one-sided: closes at side u = clearance
+            return cm.el_fp[e, B.FP_SIDE] * (pb - pa) - cm.el_fp[e, B.FP_GAP]
         return abs(pb - pa) - 0.5 * cm.el_fp[e, B.FP_GAP]
 
     def rel_velocity(self, t, y, e):

@@ -32,9 +32,15 @@ _FORCE_DIM = {"translational": "force", "rotational": "torque"}
 _ELEMENT_KEYS = {
     "spring_damper": ("stiffness", "damping", "damping_q", "offset", "preload"),
     "gap_contact": ("clearance_total", "stiffness", "damping", "damping_q", "hertz",
-                    "squeeze_film"),
+                    "squeeze_film", "side", "clearance"),
     "coulomb_friction": ("mu", "seal_force", "normal_force", "normal_from", "normal_ratio"),
     "external_force": ("law",),
+    "impact": ("side", "clearance", "stiffness", "exponent", "damping", "penetration_depth",
+               "damping_q", "stability_force"),
+    "belt": ("radius_a", "radius_b", "span_stiffness", "preload", "damping", "damping_q",
+             "offset"),
+    "nonlinear_spring": ("coefficients", "force_deflection", "damping", "damping_q", "offset",
+                         "stability_deflection"),
 }
 _ELEMENT_COMMON = ("id", "type", "between", "on", "description", "notes")
 
@@ -361,8 +367,25 @@ def _element(ctx, node, i, parts, all_ids):
             if node.get(key) is not None:
                 p[key] = _quantity(ctx, node[key], dim, f"{f}.{key}")
     if typ == "gap_contact":
-        p["clearance_total"] = _quantity(ctx, node["clearance_total"], _POS_DIM[kind],
-                                         f"{f}.clearance_total")
+        if ("side" in node) == ("clearance_total" in node):
+            raise ctx.err("give clearance_total (two-sided gap) or side (+ clearance: "
+                          "one-sided contact)", f"{f}.clearance_total",
+                          "clearance_total: g (contact at u = +-g/2), or side: positive|negative "
+                          "with clearance: the free gap on that side")
+        if "side" in node:
+            if node["side"] not in ("positive", "negative"):
+                raise ctx.err(f"side must be positive or negative, got {node['side']!r}",
+                              f"{f}.side", "side: positive closes for u = b - a > clearance, "
+                                           "negative for u < -clearance")
+            p["side"] = 1.0 if node["side"] == "positive" else -1.0
+            p["clearance"] = _quantity(ctx, node["clearance"], _POS_DIM[kind],
+                                       f"{f}.clearance") if "clearance" in node else 0.0
+        else:
+            if "clearance" in node:
+                raise ctx.err("clearance belongs to a one-sided contact", f"{f}.clearance",
+                              "add side: positive|negative, or use clearance_total")
+            p["clearance_total"] = _quantity(ctx, node["clearance_total"], _POS_DIM[kind],
+                                             f"{f}.clearance_total")
         hz = node.get("hertz")
         if hz is not None:
             fh = f"{f}.hertz"
@@ -441,7 +464,105 @@ def _element(ctx, node, i, parts, all_ids):
                                           f"{f}.normal_ratio", allow_table=True)
     if typ == "external_force":
         p["law"] = _law(ctx, node["law"], _FORCE_DIM[kind], f"{f}.law")
+    if typ == "impact":
+        _impact_params(ctx, node, f, kind, p)
+    if typ == "belt":
+        _belt_params(ctx, node, f, parts, a, b, p)
+    if typ == "nonlinear_spring":
+        _nonlinear_spring_params(ctx, node, f, kind, p)
     return Element(eid, typ, a, b, MappingProxyType(p))
+
+
+def _damping_params(ctx, node, f, damp_dim, p):
+    if node.get("damping") is not None:
+        p["damping"] = _quantity(ctx, node["damping"], damp_dim, f"{f}.damping")
+    if node.get("damping_q") is not None:
+        p["damping_q"] = _quantity(ctx, node["damping_q"], "time_constant", f"{f}.damping_q")
+
+
+def _length_unit_m(ctx, unit, field):
+    """The length unit (in m) of a stiffness unit ``force/length`` (``N/mm`` -> 1e-3)."""
+    den = str(unit).split("/")[-1]
+    return to_si(1.0, den, dimension="length", file=ctx.path, field=field)
+
+
+def _impact_params(ctx, node, f, kind, p):
+    side = node["side"]
+    if side not in ("positive", "negative"):
+        raise ctx.err(f"side must be positive or negative, got {side!r}", f"{f}.side",
+                      "side: positive closes when u = b - a exceeds the clearance, negative "
+                      "when u < -clearance")
+    p["side"] = 1.0 if side == "positive" else -1.0
+    expo = _quantity(ctx, node["exponent"], "dimensionless", f"{f}.exponent") \
+        if node.get("exponent") is not None else 1.0
+    p["exponent"] = expo
+    k = _quantity(ctx, node["stiffness"], _STIFF_DIM[kind], f"{f}.stiffness",
+                  allow_table=True)
+    if expo != 1.0:
+        # ADAMS convention: a stiffness "N/mm" with e != 1 is N/mm^e (k_SI = v F / L^e)
+        sn = node["stiffness"]
+        unit = None
+        if isinstance(sn, dict) and "unit" in sn:
+            unit = sn["unit"]
+        elif isinstance(sn, dict) and isinstance(sn.get("table"), dict):
+            unit = (sn["table"].get("y") or {}).get("unit")
+        scale = _length_unit_m(ctx, unit, f"{f}.stiffness") ** (1.0 - expo) if unit else 1.0
+        k = PositionTable(k.x, k.y * scale, k.over, k.periodic) \
+            if isinstance(k, PositionTable) else k * scale
+    p["stiffness"] = k
+    pos = _POS_DIM[kind]
+    for key, dim in (("clearance", pos), ("penetration_depth", pos),
+                     ("stability_force", _FORCE_DIM[kind])):
+        if node.get(key) is not None:
+            p[key] = _quantity(ctx, node[key], dim, f"{f}.{key}")
+    _damping_params(ctx, node, f, _DAMP_DIM[kind], p)
+
+
+def _belt_params(ctx, node, f, parts, a, b, p):
+    for end, name in ((a, "a"), (b, "b")):
+        if _coordinate_kind(parts, end) != "rotational":
+            raise ctx.err(f"a belt joins two rotational coordinates; '{end}' ({name}) is "
+                          f"{_coordinate_kind(parts, end) or 'the ground'}", f"{f}.between",
+                          "write between: [<pulley a angle>, <pulley b angle>]")
+    for key, dim in (("radius_a", "length"), ("radius_b", "length"),
+                     ("span_stiffness", "stiffness"), ("preload", "force"),
+                     ("offset", "length")):
+        if node.get(key) is not None:
+            p[key] = _quantity(ctx, node[key], dim, f"{f}.{key}")
+    _damping_params(ctx, node, f, "damping", p)
+
+
+def _nonlinear_spring_params(ctx, node, f, kind, p):
+    pos = _POS_DIM[kind]
+    co = node.get("coefficients")
+    if co is not None:
+        fc = f"{f}.coefficients"
+        _check_keys(ctx, co, ("values", "force_unit", "length_unit"), (), fc, "coefficients")
+        vals = co["values"]
+        if not isinstance(vals, list) or not 1 <= len(vals) <= 3 or \
+                not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in vals):
+            raise ctx.err("values must be a list of 1 to 3 numbers [k1, k2, k3]",
+                          f"{fc}.values", "write values: [k1, k2, k3]")
+        fu = to_si(1.0, str(co["force_unit"]), dimension=_FORCE_DIM[kind], file=ctx.path,
+                   field=f"{fc}.force_unit")
+        lu = to_si(1.0, str(co["length_unit"]), dimension=pos, file=ctx.path,
+                   field=f"{fc}.length_unit")
+        ks = [float(v) * fu / lu ** (n + 1) for n, v in enumerate(vals)]
+        p["coefficients"] = tuple(ks + [0.0] * (3 - len(ks)))
+    fd = node.get("force_deflection")
+    if fd is not None:
+        ff = f"{f}.force_deflection"
+        _check_keys(ctx, fd, ("deflection", "force"), (), ff, "force_deflection")
+        d = _array(ctx, fd["deflection"], pos, f"{ff}.deflection")
+        force = _array(ctx, fd["force"], _FORCE_DIM[kind], f"{ff}.force")
+        if d.shape != force.shape or d.size < 2 or np.any(np.diff(d) <= 0):
+            raise ctx.err("deflection must increase strictly, one force per deflection",
+                          f"{ff}.deflection", "tabulate f(d) over increasing d")
+        p["force_deflection"] = (d, force)
+    for key in ("offset", "stability_deflection"):
+        if node.get(key) is not None:
+            p[key] = _quantity(ctx, node[key], pos, f"{f}.{key}")
+    _damping_params(ctx, node, f, _DAMP_DIM[kind], p)
 
 
 #: dimension of a coupling ratio T = dy/dx: (kind of y, kind of x) -> dimension

@@ -81,6 +81,35 @@ def _jacobian(cm, kind, idx, w, xin=None):
     return j
 
 
+def _new_element_tangent(cm, e, typ, fp, ip, k):
+    """``(k_t, c, factor_b, factor_a)`` of an impact, belt or nonlinear spring element:
+    tangent stiffness and damping on the coordinate ``factor_b w_b - factor_a w_a``.
+
+    Impact (contact closed): ``e k delta_s^(e-1)`` at the stated penetration ``delta_s``
+    (``FP_STAB``, :func:`machdyn.models.model.impact_stability_penetration`), damping
+    ``c_max`` or ``q k_t``. Belt (both spans taut): ``2 k`` on ``r_b theta_b - r_a theta_a``,
+    damping ``2 c``. Nonlinear spring: ``k1 + 2 k2 d_s + 3 k3 d_s^2`` at
+    ``stability_deflection`` d_s (default 0), or the table's steepest segment.
+    """
+    q = fp[B.FP_Q]
+    if typ == B.IMPACT:
+        expo = fp[B.FP_EXPONENT]
+        kt = k if expo == 1.0 else expo * k * fp[B.FP_STAB] ** (expo - 1.0)
+        return kt, (q * kt if q > 0 else fp[B.FP_C]), 1.0, 1.0
+    if typ == B.BELT:
+        c = q * k if q > 0 else fp[B.FP_C]
+        return 2.0 * k, 2.0 * c, fp[B.FP_RB], fp[B.FP_RA]
+    if ip[B.IP_FORCE_TABLE] >= 0:
+        off, ln, tx, ty, tz, tm = cm.tables
+        t = ip[B.IP_FORCE_TABLE]
+        kt = float(np.max(np.abs(np.diff(ty[off[t]:off[t] + ln[t]])
+                                 / np.diff(tx[off[t]:off[t] + ln[t]]))))
+    else:
+        ds = fp[B.FP_STAB]
+        kt = abs(k + 2.0 * fp[B.FP_K2] * ds + 3.0 * fp[B.FP_K3] * ds * ds)
+    return kt, (q * kt if q > 0 else fp[B.FP_C]), 1.0, 1.0
+
+
 def linearised_matrices(model, positions=None, input_positions=None, *, hertz_force=None,
                         damping="contact"):
     """Mass, tangent stiffness and damping matrices at one position (gaps closed).
@@ -119,13 +148,20 @@ def linearised_matrices(model, positions=None, input_positions=None, *, hertz_fo
     C = np.zeros((n, n))
     for e in range(cm.el_type.size):
         typ = cm.el_type[e]
-        if typ not in (B.SPRING_DAMPER, B.GAP_CONTACT):
+        if typ not in (B.SPRING_DAMPER, B.GAP_CONTACT, B.IMPACT, B.BELT, B.NONLINEAR_SPRING):
             continue
         fp, ip = cm.el_fp[e], cm.el_ip[e]
         k = fp[B.FP_K]
         if ip[B.IP_K_TABLE] >= 0:
             s = _coord_value(cm, ip[B.IP_K_COORD_KIND], ip[B.IP_K_COORD_IDX], w, xin)
             k = _lookup(cm, ip[B.IP_K_TABLE], s)[0]
+        if typ in (B.IMPACT, B.BELT, B.NONLINEAR_SPRING):
+            k, c, jb, ja = _new_element_tangent(cm, e, typ, fp, ip, k)
+            d = jb * _jacobian(cm, cm.eb_kind[e], cm.eb_idx[e], w) - \
+                ja * _jacobian(cm, cm.ea_kind[e], cm.ea_idx[e], w)
+            K += k * np.outer(d, d)
+            C += c * np.outer(d, d)
+            continue
         if typ == B.GAP_CONTACT and ip[B.IP_HERTZ] == B.HERTZ_POINT and hertz_force is not None:
             # tangent of the series law at the deflection that carries hertz_force
             n_exp = fp[B.FP_HERTZ_N]

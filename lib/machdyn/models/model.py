@@ -18,7 +18,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from machdyn.elements import base as B
-from machdyn.elements._tables import HELD, PERIODIC, build_tables
+from machdyn.elements._tables import EXTRAPOLATED, HELD, PERIODIC, build_tables
 from machdyn.elements.hertz import series_force_deflection_table
 from machdyn.errors import MachdynInputError
 from machdyn.models.laws import Law
@@ -32,11 +32,19 @@ GROUND = "ground"
 ELEMENT_PARAMS = {
     "spring_damper": {"stiffness": True, "damping": False, "damping_q": False,
                       "offset": False, "preload": False},
-    "gap_contact": {"clearance_total": True, "stiffness": True, "damping": False,
-                    "damping_q": False, "hertz": False, "squeeze_film": False},
+    "gap_contact": {"clearance_total": False, "stiffness": True, "damping": False,
+                    "damping_q": False, "hertz": False, "squeeze_film": False,
+                    "side": False, "clearance": False},
     "coulomb_friction": {"mu": True, "seal_force": False, "normal_force": False,
                          "normal_from": False, "normal_ratio": False},
     "external_force": {"law": True},
+    "impact": {"side": True, "stiffness": True, "clearance": False, "exponent": False,
+               "damping": False, "penetration_depth": False, "damping_q": False,
+               "stability_force": False},
+    "belt": {"radius_a": True, "radius_b": True, "span_stiffness": True, "preload": True,
+             "damping": False, "damping_q": False, "offset": False},
+    "nonlinear_spring": {"coefficients": False, "force_deflection": False, "damping": False,
+                         "damping_q": False, "offset": False, "stability_deflection": False},
 }
 
 
@@ -215,6 +223,67 @@ class Element:
     a: str
     b: str
     params: Mapping[str, Any] = field(default_factory=dict)
+
+
+def impact_stability_penetration(params) -> float:
+    """Penetration [m] at which the stability rule takes an impact element's tangent
+    stiffness ``e k delta^(e-1)``: where ``k delta^e = stability_force`` if that is given,
+    else ``penetration_depth`` (d_max); irrelevant (0) for ``e = 1`` (tangent ``k``).
+    A tabulated ``k(s)`` uses its largest value."""
+    e = float(params.get("exponent") or 1.0)
+    if e == 1.0:
+        return 0.0
+    fs = params.get("stability_force")
+    if fs is not None:
+        k = params["stiffness"]
+        kmax = float(np.max(k.y)) if isinstance(k, PositionTable) else float(k)
+        return float((float(fs) / kmax) ** (1.0 / e))
+    return float(params.get("penetration_depth") or 0.0)
+
+
+def _validate_new_element(e, f, src):
+    """Checks of the impact, belt and nonlinear_spring parameters (values in SI)."""
+    p = e.params
+
+    def bad(what, key, fix):
+        raise MachdynInputError(f"{e.type} '{e.id}': {what}", file=src, field=f"{f}.{key}",
+                                fix=fix)
+
+    if p.get("damping") is not None and p.get("damping_q") is not None:
+        bad("give damping or damping_q, not both", "damping", "keep one damping law")
+    for key in ("damping", "damping_q"):
+        val = p.get(key)
+        if val is not None and val < 0:
+            bad(f"{key} must be >= 0", key, "give a value >= 0")
+    if e.type == "impact":
+        if p["side"] not in (1.0, -1.0):
+            bad(f"side must be positive or negative, got {p['side']!r}", "side",
+                "side: positive closes for u = b - a > clearance, negative for u < -clearance")
+        if (p.get("clearance") or 0.0) < 0:
+            bad("clearance must be >= 0", "clearance", "give the free gap before contact")
+        expo = p.get("exponent") or 1.0
+        if expo < 1.0:
+            bad(f"exponent must be >= 1, got {expo}", "exponent", "give e >= 1 (1.5: Hertz)")
+        if p.get("damping") is not None and not (p.get("penetration_depth") or 0) > 0:
+            bad("damping (c_max) needs penetration_depth d_max > 0", "penetration_depth",
+                "add penetration_depth: {value: 0.001, unit: mm} (ADAMS' d)")
+        if expo != 1.0 and p.get("stability_force") is None and \
+                not (p.get("penetration_depth") or 0) > 0:
+            bad("with exponent != 1 the stability rule needs a scale of the tangent stiffness",
+                "stability_force", "give stability_force (the largest expected contact force) "
+                "or penetration_depth")
+    if e.type == "belt":
+        for key in ("radius_a", "radius_b", "span_stiffness"):
+            if not p[key] > 0:
+                bad(f"{key} must be > 0", key, "give a positive value")
+        if p["preload"] < 0:
+            bad("preload must be >= 0", "preload", "give the span pre-load tension T0 >= 0")
+    if e.type == "nonlinear_spring":
+        has_c = p.get("coefficients") is not None
+        has_t = p.get("force_deflection") is not None
+        if has_c == has_t:
+            bad("give coefficients or force_deflection (exactly one)", "coefficients",
+                "coefficients: {values: [k1, k2, k3], force_unit: N, length_unit: mm}")
 
 
 def _freeze(d):
@@ -486,10 +555,26 @@ class Model:
                     if val is not None and not isinstance(val, PositionTable) and val < 0:
                         raise MachdynInputError(f"{key} must be >= 0", file=src,
                                                 field=f"{f}.{key}", fix="give a value >= 0")
-            if e.type == "gap_contact" and e.params["clearance_total"] < 0:
-                raise MachdynInputError("clearance_total must be >= 0", file=src,
-                                        field=f"{f}.clearance_total",
-                                        fix="give the total clearance g (contact at +-g/2)")
+            if e.type in ("impact", "belt", "nonlinear_spring"):
+                _validate_new_element(e, f, src)
+            if e.type == "gap_contact":
+                one_sided = e.params.get("side") is not None
+                if one_sided == (e.params.get("clearance_total") is not None):
+                    raise MachdynInputError(
+                        "give clearance_total (two-sided gap) or side (+ clearance: one-sided)",
+                        file=src, field=f"{f}.clearance_total",
+                        fix="clearance_total: g (contact at u = +-g/2), or side: positive|negative "
+                            "with clearance: the free gap on that side")
+                if one_sided and e.params["side"] not in (1.0, -1.0):
+                    raise MachdynInputError(f"side must be +1 or -1, got {e.params['side']!r}",
+                                            file=src, field=f"{f}.side",
+                                            fix="side: positive or negative")
+                gap = e.params.get("clearance_total") if not one_sided \
+                    else (e.params.get("clearance") or 0.0)
+                if gap < 0:
+                    key = "clearance" if one_sided else "clearance_total"
+                    raise MachdynInputError(f"{key} must be >= 0", file=src, field=f"{f}.{key}",
+                                            fix="give the clearance (>= 0)")
 
     # ------------------------------------------------------------------ compile
     def compile(self) -> "CompiledModel":
@@ -603,7 +688,11 @@ class CompiledModel:
                 fp[e, B.FP_U0] = float(p.get("offset") or 0.0)
                 fp[e, B.FP_PRELOAD] = float(p.get("preload") or 0.0)
             if el.type == "gap_contact":
-                fp[e, B.FP_GAP] = float(p["clearance_total"])
+                if p.get("side") is not None:
+                    fp[e, B.FP_SIDE] = float(p["side"])
+                    fp[e, B.FP_GAP] = float(p.get("clearance") or 0.0)
+                else:
+                    fp[e, B.FP_GAP] = float(p["clearance_total"])
                 hz = p.get("hertz")
                 if hz is not None:
                     if hz["law"] in ("point", "power"):
@@ -650,6 +739,35 @@ class CompiledModel:
             elif el.type == "external_force":
                 ip[e, B.IP_N_TABLE] = len(ext_laws)
                 ext_laws.append(p["law"])
+            elif el.type == "impact":
+                fp[e, B.FP_K] = table_param(e, p["stiffness"], B.IP_K_TABLE, B.IP_K_COORD_KIND,
+                                            B.IP_K_COORD_IDX)
+                fp[e, B.FP_SIDE] = float(p["side"])
+                fp[e, B.FP_GAP] = float(p.get("clearance") or 0.0)
+                fp[e, B.FP_EXPONENT] = float(p.get("exponent") or 1.0)
+                fp[e, B.FP_C] = float(p.get("damping") or 0.0)
+                fp[e, B.FP_DEPTH] = float(p.get("penetration_depth") or 0.0)
+                fp[e, B.FP_Q] = float(p.get("damping_q") or 0.0)
+                fp[e, B.FP_STAB] = impact_stability_penetration(p)
+            elif el.type == "belt":
+                fp[e, B.FP_K] = float(p["span_stiffness"])
+                fp[e, B.FP_PRELOAD] = float(p["preload"])
+                fp[e, B.FP_RA] = float(p["radius_a"])
+                fp[e, B.FP_RB] = float(p["radius_b"])
+                fp[e, B.FP_U0] = float(p.get("offset") or 0.0)
+                fp[e, B.FP_Q] = float(p.get("damping_q") or 0.0)
+                fp[e, B.FP_C] = float(p.get("damping") or 0.0)
+            elif el.type == "nonlinear_spring":
+                if p.get("force_deflection") is not None:
+                    d, f = p["force_deflection"]
+                    ip[e, B.IP_FORCE_TABLE] = add_table(d, f, EXTRAPOLATED)
+                else:
+                    fp[e, B.FP_K], fp[e, B.FP_K2], fp[e, B.FP_K3] = (float(c) for c in
+                                                                     p["coefficients"])
+                fp[e, B.FP_U0] = float(p.get("offset") or 0.0)
+                fp[e, B.FP_Q] = float(p.get("damping_q") or 0.0)
+                fp[e, B.FP_C] = float(p.get("damping") or 0.0)
+                fp[e, B.FP_STAB] = float(p.get("stability_deflection") or 0.0)
         obj = cls(model=model,
                    mass=np.array([d.mass for d in model.dofs], float),
                    w_init=np.array([d.position for d in model.dofs], float),
