@@ -14,13 +14,17 @@ from numba import njit
 from machdyn.elements import base as B
 from machdyn.elements._tables import table_integral, table_lookup
 from machdyn.elements.friction import coulomb_capacity
-from machdyn.elements.gap import gap_penetration
+from machdyn.elements.gap import gap_penetration, one_sided_penetration
+from machdyn.elements.belt import belt_force
 from machdyn.elements.hertz import hertz_series_force
+from machdyn.elements.impact import impact_element_force
+from machdyn.elements.nonlinear_spring import polynomial_spring
 from machdyn.elements.springs import damper_power, spring_energy, spring_force
 from machdyn.elements.squeeze import squeeze_gap_damping
 
 __all__ = ["assemble_forces", "element_force", "friction_capacity", "clear_forces",
-           "endpoint_state", "distribute_force"]
+           "endpoint_state", "distribute_force", "distribute_coupled", "coupled_outputs",
+           "coupling_term", "coupled_extra_terms"]
 
 
 @njit(cache=True, _nrt=False, inline="always")
@@ -45,14 +49,87 @@ def endpoint_input(idx, w, v, xin, vin, cp_master, cp_table, cp_c0,
 
 
 @njit(cache=True, _nrt=False, inline="always")
+def coupling_term(j, i, w, v, xin, vin, cp_master, cp_table, tab_off, tab_len, tab_x, tab_y,
+                  tab_mode):
+    """Term ``i`` of coupling ``j``: ``(x_i, x_i', T_i(x_i), T_i'(x_i), table, kind, index)``.
+
+    The master of a term is a dof (``w, v``) or a prescribed input (``xin, vin``).
+    """
+    kind = cp_master[j, 1 + 2 * i]
+    m = cp_master[j, 2 + 2 * i]
+    t = cp_table[j, i]
+    if kind == B.END_DOF:
+        x = w[m]
+        xv = v[m]
+    else:
+        x = xin[m]
+        xv = vin[m]
+    ratio, slope = table_lookup(t, x, tab_off, tab_len, tab_x, tab_y, tab_mode)
+    return x, xv, ratio, slope, t, kind, m
+
+
+@njit(cache=True, _nrt=False)
+def coupled_extra_terms(idx, w, v, xin, vin, cp_master, cp_table, tab_off, tab_len, tab_x,
+                        tab_y, tab_z, tab_mode):
+    """``(sum_{i>=1} Z_i(x_i), sum_{i>=1} T_i x_i')`` of coupling ``idx`` (terms after the
+    first; a called, not inlined, function: it keeps the inlined kernels small)."""
+    pos = 0.0
+    vel = 0.0
+    for i in range(1, cp_master[idx, 0]):
+        x, xv, r, _, t, kind, m = coupling_term(idx, i, w, v, xin, vin, cp_master, cp_table,
+                                                tab_off, tab_len, tab_x, tab_y, tab_mode)
+        pos += table_integral(t, x, tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode)
+        vel += r * xv
+    return pos, vel
+
+
+@njit(cache=True, _nrt=False, inline="always")
 def endpoint_coupled(idx, w, v, xin, vin, cp_master, cp_table, cp_c0,
                      tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode):
-    """Coupled coordinate ``y = c0 + Z(x)`` of master ``x``: ``(y, T x', T, master)``."""
-    m = cp_master[idx]
-    t = cp_table[idx]
-    ratio, _ = table_lookup(t, w[m], tab_off, tab_len, tab_x, tab_y, tab_mode)
-    pos = cp_c0[idx] + table_integral(t, w[m], tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode)
-    return pos, ratio * v[m], ratio, m
+    """Coupled coordinate ``y = c0 + sum_i Z_i(x_i)``: ``(y, sum_i T_i x_i', T_0, dof)``.
+
+    ``dof`` is the master of a single-term coupling over a dof (a force ``F`` on ``y`` then
+    adds ``T_0 F`` to it, :func:`distribute_force`); ``-2`` for a coupling with several
+    terms or an input master, whose force :func:`distribute_coupled` spreads over every
+    master by virtual work.
+    """
+    n = cp_master[idx, 0]
+    x, xv, ratio, _, t, kind, m = coupling_term(idx, 0, w, v, xin, vin, cp_master, cp_table,
+                                                tab_off, tab_len, tab_x, tab_y, tab_mode)
+    pos = cp_c0[idx] + table_integral(t, x, tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode)
+    vel = ratio * xv
+    dof = m if (n == 1 and kind == B.END_DOF) else -2
+    if n > 1:
+        dp, dv = coupled_extra_terms(idx, w, v, xin, vin, cp_master, cp_table, tab_off,
+                                     tab_len, tab_x, tab_y, tab_z, tab_mode)
+        pos += dp
+        vel += dv
+    return pos, vel, ratio, dof
+
+
+@njit(cache=True, _nrt=False, inline="always")
+def coupled_outputs(j, w, v, a, xin, vin, ain, cp_master, cp_table, cp_c0,
+                    tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode):
+    """``(y, y', y'')`` of coupling ``j``: ``y' = sum T_i x_i'``,
+    ``y'' = sum (T_i x_i'' + T_i'(x_i) x_i'^2)`` (``ain``: input accelerations)."""
+    y = cp_c0[j]
+    yv = 0.0
+    ya = 0.0
+    for i in range(cp_master[j, 0]):
+        x, xv, ratio, slope, t, kind, m = coupling_term(j, i, w, v, xin, vin, cp_master,
+                                                        cp_table, tab_off, tab_len, tab_x,
+                                                        tab_y, tab_mode)
+        xa = a[m] if kind == B.END_DOF else ain[m]
+        z = table_integral(t, x, tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode)
+        if i == 0:
+            y = y + z
+            yv = ratio * xv
+            ya = ratio * xa + slope * xv * xv
+        else:
+            y += z
+            yv += ratio * xv
+            ya += ratio * xa + slope * xv * xv
+    return y, yv, ya
 
 
 @njit(cache=True, _nrt=False, inline="always")
@@ -91,13 +168,37 @@ ENDPOINT_FUNCTIONS = {B.END_DOF: "endpoint_dof", B.END_GROUND: "endpoint_ground"
                       B.END_INPUT: "endpoint_input", B.END_COUPLED: "endpoint_coupled"}
 
 
+@njit(cache=True, _nrt=False)
+def distribute_coupled(force, idx, w, xin, cp_master, cp_table, tab_off, tab_len, tab_x,
+                       tab_y, tab_mode, Q, R):
+    """A force ``F`` on the coupled coordinate ``idx`` by virtual work: ``T_i(x_i) F`` on
+    every master (a dof's generalised force, or an input's reaction)."""
+    for i in range(cp_master[idx, 0]):
+        kind = cp_master[idx, 1 + 2 * i]
+        m = cp_master[idx, 2 + 2 * i]
+        x = w[m] if kind == B.END_DOF else xin[m]
+        ratio, _ = table_lookup(cp_table[idx, i], x, tab_off, tab_len, tab_x, tab_y, tab_mode)
+        if kind == B.END_DOF:
+            Q[m] += ratio * force
+        else:
+            R[m] += ratio * force
+
+
 @njit(cache=True, _nrt=False, inline="always")
-def distribute_force(force, kind, idx, ratio, dof, Q, R):
-    """Add a force acting on one endpoint to the dof forces Q or input reactions R."""
+def distribute_force(force, kind, idx, ratio, dof, w, xin, cp_master, cp_table, tab_off,
+                     tab_len, tab_x, tab_y, tab_mode, Q, R):
+    """Add a force acting on one endpoint to the dof forces Q or input reactions R.
+
+    ``ratio, dof`` as returned by :func:`endpoint_state`; ``dof == -2`` (a coupling with
+    several terms or an input master) spreads it with :func:`distribute_coupled`.
+    """
     if dof >= 0:
         Q[dof] += ratio * force
     elif kind == B.END_INPUT:
         R[idx] += force
+    elif dof == -2:
+        distribute_coupled(force, idx, w, xin, cp_master, cp_table, tab_off, tab_len, tab_x,
+                           tab_y, tab_mode, Q, R)
 
 
 @njit(cache=True, _nrt=False, inline="always")
@@ -107,7 +208,8 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
     """Evaluate one non-friction element and add its force to Q / R (the element physics).
 
     This is the one place where a spring-damper, a gap contact (linear, power-law Hertz or
-    tabulated Hertz, optional squeeze film) and an external force are evaluated. Its first
+    tabulated Hertz, optional squeeze film), an impact contact (ADAMS IMPACT), a belt (two
+    spans that can go slack), a nonlinear spring and an external force are evaluated. Its first
     arguments are the element's *structure*: ``typ`` (element type code), ``a_kind`` /
     ``b_kind`` (endpoint kinds), ``k_kind`` (kind of the coordinate of a k(s) table, -1:
     constant k), ``hertz`` (HERTZ_* law) and ``squeeze`` (1: squeeze film while open). The
@@ -141,17 +243,18 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
     p_diss = 0.0
     p_par = 0.0
     energy = 0.0
-    pa, va, ra, da = endpoint_state(a_kind, ea_idx[e], w, v, xin, vin, cp_master,
+    pa, va, ra_, da = endpoint_state(a_kind, ea_idx[e], w, v, xin, vin, cp_master,
                                     cp_table, cp_c0, tab_off, tab_len, tab_x, tab_y,
                                     tab_z, tab_mode)
-    pb, vb, rb, db = endpoint_state(b_kind, eb_idx[e], w, v, xin, vin, cp_master,
+    pb, vb, rb_, db = endpoint_state(b_kind, eb_idx[e], w, v, xin, vin, cp_master,
                                     cp_table, cp_c0, tab_off, tab_len, tab_x, tab_y,
                                     tab_z, tab_mode)
     if typ == B.EXTERNAL_FORCE:
         f = fext[el_ip[e, B.IP_N_TABLE]]
         p_ext += f * vb
         F[e] = f
-        distribute_force(f, b_kind, eb_idx[e], rb, db, Q, R)
+        distribute_force(f, b_kind, eb_idx[e], rb_, db, w, xin, cp_master, cp_table, tab_off,
+                         tab_len, tab_x, tab_y, tab_mode, Q, R)
         return p_ext, p_diss, p_par, energy
     u = pb - pa
     du = vb - va
@@ -166,7 +269,21 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
         dkdt = slope * sv
     q = el_fp[e, B.FP_Q]
     f = 0.0
-    if typ == B.SPRING_DAMPER:
+    fa = 0.0       # force on a, if not -f (a belt's torques differ by the radii)
+    two_radii = False
+    if typ == B.BELT:
+        ra = el_fp[e, B.FP_RA]
+        rb = el_fp[e, B.FP_RB]
+        c = q * k if q > 0.0 else el_fp[e, B.FP_C]
+        net, en, pd, st = belt_force(rb * pb - ra * pa - el_fp[e, B.FP_U0], rb * vb - ra * va,
+                                     el_fp[e, B.FP_PRELOAD], k, c)
+        f = -rb * net
+        fa = ra * net
+        two_radii = True
+        energy += en
+        p_diss += pd
+        state[e] = st
+    elif typ == B.SPRING_DAMPER:
         u0 = el_fp[e, B.FP_U0]
         c = q * k if q > 0.0 else el_fp[e, B.FP_C]
         f = spring_force(u, k, u0) - c * du + el_fp[e, B.FP_PRELOAD]
@@ -174,8 +291,39 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
         p_diss += damper_power(du, c)
         d = u - u0
         p_par += 0.5 * d * d * dkdt
+    elif typ == B.IMPACT:
+        side = el_fp[e, B.FP_SIDE]
+        pen = side * u - el_fp[e, B.FP_GAP]
+        if pen > 0.0:
+            expo = el_fp[e, B.FP_EXPONENT]
+            fn, en, pd = impact_element_force(pen, side * du, k, expo, el_fp[e, B.FP_C],
+                                              el_fp[e, B.FP_DEPTH], q)
+            f = -side * fn
+            energy += en
+            p_diss += pd
+            p_par += pen ** (expo + 1.0) / (expo + 1.0) * dkdt
+            state[e] = side
+    elif typ == B.NONLINEAR_SPRING:
+        d = u - el_fp[e, B.FP_U0]
+        ft = el_ip[e, B.IP_FORCE_TABLE]
+        if ft >= 0:
+            fs, kt = table_lookup(ft, d, tab_off, tab_len, tab_x, tab_y, tab_mode)
+            en = table_integral(ft, d, tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode)
+        else:
+            fs, kt, en = polynomial_spring(d, k, el_fp[e, B.FP_K2], el_fp[e, B.FP_K3])
+        if q > 0.0:
+            c = q * kt if kt > 0.0 else 0.0
+        else:
+            c = el_fp[e, B.FP_C]
+        f = -fs - c * du
+        energy += en
+        p_diss += damper_power(du, c)
     elif typ == B.GAP_CONTACT:
-        pen = gap_penetration(u, el_fp[e, B.FP_GAP])
+        side = el_fp[e, B.FP_SIDE]
+        if side == 0.0:
+            pen = gap_penetration(u, el_fp[e, B.FP_GAP])
+        else:
+            pen = one_sided_penetration(u, side, el_fp[e, B.FP_GAP])
         if pen != 0.0:
             sgn = 1.0 if pen > 0.0 else -1.0
             if hertz == B.HERTZ_POINT:
@@ -197,15 +345,27 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
             p_diss += damper_power(du, c)
             state[e] = sgn
         elif squeeze == 1:
-            c = squeeze_gap_damping(u, du, el_fp[e, B.FP_GAP], el_fp[e, B.FP_ETA],
-                                    el_fp[e, B.FP_LEN], el_fp[e, B.FP_DIA],
-                                    el_fp[e, B.FP_HMIN], el_fp[e, B.FP_FILM_SCALE],
-                                    el_fp[e, B.FP_DAMP_SCALE])
+            if side == 0.0:
+                c = squeeze_gap_damping(u, du, el_fp[e, B.FP_GAP], el_fp[e, B.FP_ETA],
+                                        el_fp[e, B.FP_LEN], el_fp[e, B.FP_DIA],
+                                        el_fp[e, B.FP_HMIN], el_fp[e, B.FP_FILM_SCALE],
+                                        el_fp[e, B.FP_DAMP_SCALE])
+            elif side * du > 0.0:   # one-sided: the film of the approached side only
+                c = squeeze_gap_damping(side * u, side * du, 2.0 * el_fp[e, B.FP_GAP],
+                                        el_fp[e, B.FP_ETA], el_fp[e, B.FP_LEN],
+                                        el_fp[e, B.FP_DIA], el_fp[e, B.FP_HMIN],
+                                        el_fp[e, B.FP_FILM_SCALE], el_fp[e, B.FP_DAMP_SCALE])
+            else:                   # separating: cavitated
+                c = 0.0
             f = -c * du
             p_diss += damper_power(du, c)
     F[e] = f
-    distribute_force(f, b_kind, eb_idx[e], rb, db, Q, R)
-    distribute_force(-f, a_kind, ea_idx[e], ra, da, Q, R)
+    if not two_radii:
+        fa = -f
+    distribute_force(f, b_kind, eb_idx[e], rb_, db, w, xin, cp_master, cp_table, tab_off,
+                     tab_len, tab_x, tab_y, tab_mode, Q, R)
+    distribute_force(fa, a_kind, ea_idx[e], ra_, da, w, xin, cp_master, cp_table, tab_off,
+                     tab_len, tab_x, tab_y, tab_mode, Q, R)
     return p_ext, p_diss, p_par, energy
 
 

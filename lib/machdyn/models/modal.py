@@ -59,22 +59,55 @@ def _coord_value(cm, kind, idx, w, xin):
         return xin[idx]
     if kind == B.END_GROUND:
         return 0.0
-    from machdyn.elements._tables import table_integral
-    off, ln, tx, ty, tz, tm = cm.tables
-    m = cm.cp_master[idx]
-    return cm.cp_c0[idx] + table_integral.py_func(int(cm.cp_table[idx]), float(w[m]),
-                                                   off, ln, tx, ty, tz, tm)
+    from machdyn.elements.assembly import endpoint_coupled
+    zeros = np.zeros(max(w.size, np.size(xin), 1))
+    return endpoint_coupled.py_func(int(idx), w, zeros, xin, zeros, cm.cp_master, cm.cp_table,
+                                    cm.cp_c0, *cm.tables)[0]
 
 
-def _jacobian(cm, kind, idx, w):
+def _jacobian(cm, kind, idx, w, xin=None):
+    """d(coordinate)/d(dofs): 1 for a dof, ``T_i(x_i)`` on each dof master of a coupling
+    (input masters are prescribed: no column)."""
     n = cm.mass.size
     j = np.zeros(n)
     if kind == B.END_DOF:
         j[idx] = 1.0
     elif kind == B.END_COUPLED:
-        m = cm.cp_master[idx]
-        j[m] = _lookup(cm, cm.cp_table[idx], w[m])[0]
+        for i in range(int(cm.cp_master[idx, B.CP_N_TERMS])):
+            if cm.cp_master[idx, B.cp_kind_col(i)] != B.END_DOF:
+                continue
+            m = cm.cp_master[idx, B.cp_idx_col(i)]
+            j[m] += _lookup(cm, cm.cp_table[idx, i], w[m])[0]
     return j
+
+
+def _new_element_tangent(cm, e, typ, fp, ip, k):
+    """``(k_t, c, factor_b, factor_a)`` of an impact, belt or nonlinear spring element:
+    tangent stiffness and damping on the coordinate ``factor_b w_b - factor_a w_a``.
+
+    Impact (contact closed): ``e k delta_s^(e-1)`` at the stated penetration ``delta_s``
+    (``FP_STAB``, :func:`machdyn.models.model.impact_stability_penetration`), damping
+    ``c_max`` or ``q k_t``. Belt (both spans taut): ``2 k`` on ``r_b theta_b - r_a theta_a``,
+    damping ``2 c``. Nonlinear spring: ``k1 + 2 k2 d_s + 3 k3 d_s^2`` at
+    ``stability_deflection`` d_s (default 0), or the table's steepest segment.
+    """
+    q = fp[B.FP_Q]
+    if typ == B.IMPACT:
+        expo = fp[B.FP_EXPONENT]
+        kt = k if expo == 1.0 else expo * k * fp[B.FP_STAB] ** (expo - 1.0)
+        return kt, (q * kt if q > 0 else fp[B.FP_C]), 1.0, 1.0
+    if typ == B.BELT:
+        c = q * k if q > 0 else fp[B.FP_C]
+        return 2.0 * k, 2.0 * c, fp[B.FP_RB], fp[B.FP_RA]
+    if ip[B.IP_FORCE_TABLE] >= 0:
+        off, ln, tx, ty, tz, tm = cm.tables
+        t = ip[B.IP_FORCE_TABLE]
+        kt = float(np.max(np.abs(np.diff(ty[off[t]:off[t] + ln[t]])
+                                 / np.diff(tx[off[t]:off[t] + ln[t]]))))
+    else:
+        ds = fp[B.FP_STAB]
+        kt = abs(k + 2.0 * fp[B.FP_K2] * ds + 3.0 * fp[B.FP_K3] * ds * ds)
+    return kt, (q * kt if q > 0 else fp[B.FP_C]), 1.0, 1.0
 
 
 def linearised_matrices(model, positions=None, input_positions=None, *, hertz_force=None,
@@ -115,13 +148,20 @@ def linearised_matrices(model, positions=None, input_positions=None, *, hertz_fo
     C = np.zeros((n, n))
     for e in range(cm.el_type.size):
         typ = cm.el_type[e]
-        if typ not in (B.SPRING_DAMPER, B.GAP_CONTACT):
+        if typ not in (B.SPRING_DAMPER, B.GAP_CONTACT, B.IMPACT, B.BELT, B.NONLINEAR_SPRING):
             continue
         fp, ip = cm.el_fp[e], cm.el_ip[e]
         k = fp[B.FP_K]
         if ip[B.IP_K_TABLE] >= 0:
             s = _coord_value(cm, ip[B.IP_K_COORD_KIND], ip[B.IP_K_COORD_IDX], w, xin)
             k = _lookup(cm, ip[B.IP_K_TABLE], s)[0]
+        if typ in (B.IMPACT, B.BELT, B.NONLINEAR_SPRING):
+            k, c, jb, ja = _new_element_tangent(cm, e, typ, fp, ip, k)
+            d = jb * _jacobian(cm, cm.eb_kind[e], cm.eb_idx[e], w) - \
+                ja * _jacobian(cm, cm.ea_kind[e], cm.ea_idx[e], w)
+            K += k * np.outer(d, d)
+            C += c * np.outer(d, d)
+            continue
         if typ == B.GAP_CONTACT and ip[B.IP_HERTZ] == B.HERTZ_POINT and hertz_force is not None:
             # tangent of the series law at the deflection that carries hertz_force
             n_exp = fp[B.FP_HERTZ_N]

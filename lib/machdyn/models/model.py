@@ -18,13 +18,13 @@ from typing import Any, Mapping
 import numpy as np
 
 from machdyn.elements import base as B
-from machdyn.elements._tables import build_tables
+from machdyn.elements._tables import EXTRAPOLATED, HELD, PERIODIC, build_tables
 from machdyn.elements.hertz import series_force_deflection_table
 from machdyn.errors import MachdynInputError
 from machdyn.models.laws import Law
 
-__all__ = ["Dof", "Input", "Coupling", "Element", "PositionTable", "Model", "CompiledModel",
-           "ELEMENT_PARAMS"]
+__all__ = ["Dof", "Input", "Coupling", "CouplingTerm", "Element", "PositionTable", "Model",
+           "CompiledModel", "ELEMENT_PARAMS", "periodic_table_mismatch"]
 
 GROUND = "ground"
 
@@ -32,11 +32,19 @@ GROUND = "ground"
 ELEMENT_PARAMS = {
     "spring_damper": {"stiffness": True, "damping": False, "damping_q": False,
                       "offset": False, "preload": False},
-    "gap_contact": {"clearance_total": True, "stiffness": True, "damping": False,
-                    "damping_q": False, "hertz": False, "squeeze_film": False},
+    "gap_contact": {"clearance_total": False, "stiffness": True, "damping": False,
+                    "damping_q": False, "hertz": False, "squeeze_film": False,
+                    "side": False, "clearance": False},
     "coulomb_friction": {"mu": True, "seal_force": False, "normal_force": False,
                          "normal_from": False, "normal_ratio": False},
     "external_force": {"law": True},
+    "impact": {"side": True, "stiffness": True, "clearance": False, "exponent": False,
+               "damping": False, "penetration_depth": False, "damping_q": False,
+               "stability_force": False},
+    "belt": {"radius_a": True, "radius_b": True, "span_stiffness": True, "preload": True,
+             "damping": False, "damping_q": False, "offset": False},
+    "nonlinear_spring": {"coefficients": False, "force_deflection": False, "damping": False,
+                         "damping_q": False, "offset": False, "stability_deflection": False},
 }
 
 
@@ -52,11 +60,32 @@ class PositionTable:
         Parameter values at the nodes (SI).
     over : str
         Id of the coordinate (a dof, an input or a coupled coordinate).
+    periodic : bool
+        The nodes cover exactly one period ``x[-1] - x[0]`` (equal end values) and the
+        table repeats (:data:`machdyn.elements._tables.PERIODIC`); else held outside.
     """
 
     x: np.ndarray
     y: np.ndarray
     over: str
+    periodic: bool = False
+
+
+def periodic_table_mismatch(x, y, rtol=1e-9):
+    """Why ``(x, y)`` cannot be a periodic table (``None`` if it can).
+
+    One period is tabulated: at least two nodes, and the values at both ends must agree
+    (to ``rtol`` of the largest ``|y|``), or the lookups would jump at every period.
+    """
+    x = np.asarray(x, float)
+    y = np.asarray(y, float)
+    if x.size < 2 or not x[-1] > x[0]:
+        return "a periodic table needs at least two increasing nodes (one period)"
+    scale = max(float(np.max(np.abs(y))), 1e-300)
+    if abs(y[-1] - y[0]) > rtol * scale:
+        return (f"the values at both ends of a periodic table differ ({y[0]:.9g} at "
+                f"{x[0]:.9g}, {y[-1]:.9g} at {x[-1]:.9g})")
+    return None
 
 
 @dataclass(frozen=True)
@@ -102,22 +131,54 @@ class Input:
 
 
 @dataclass(frozen=True)
-class Coupling:
-    """A coupled (massless, virtual) coordinate ``y = Y(x)``, ``T = dY/dx`` tabulated.
+class CouplingTerm:
+    """One term ``Y_i(x_i) = \\int_{reference}^{x_i} T_i(s) ds`` of a coupled coordinate.
 
-    ``Y(x) = offset + \\int_{reference}^{x} T(s) ds`` (exact integral of the
-    piecewise-linear T), so ``dY/dx`` equals ``T`` exactly (energy consistent).
+    Attributes
+    ----------
+    master : str
+        A dof or a prescribed input.
+    ratio_x, ratio : numpy.ndarray
+        Nodes of ``T_i(x)`` (a constant ratio is two equal nodes).
+    reference : float
+        Lower limit of the integral (SI of the master).
+    periodic : bool
+        ``T_i`` repeats with period ``ratio_x[-1] - ratio_x[0]`` (a cam over a disc angle).
+    """
+
+    master: str
+    ratio_x: np.ndarray
+    ratio: np.ndarray
+    reference: float = 0.0
+    periodic: bool = False
+
+
+@dataclass(frozen=True)
+class Coupling:
+    """A coupled (massless, virtual) coordinate ``y = offset + sum_i Y_i(x_i)``.
+
+    ``Y_i(x) = \\int_{reference_i}^{x} T_i(s) ds`` (exact integral of the piecewise-linear
+    ``T_i``, periodic or held outside its nodes), so ``dy/dx_i = T_i`` exactly (energy
+    consistent). The first term is given by ``master, ratio_x, ratio, reference,
+    periodic`` (the single-master form of paper 1's ``y2``); further terms by
+    ``extra_terms``. A master is a dof or a prescribed input; a force ``F`` on ``y``
+    acts on each dof master as ``T_i F`` (virtual work) and adds ``T_i F`` to an input
+    master's reaction.
 
     Attributes
     ----------
     id, master : str
-        Coordinate id and the dof it follows.
+        Coordinate id and the master of the first term.
     ratio_x, ratio : numpy.ndarray
-        Nodes of ``T(x)`` (a constant ratio is two equal nodes).
+        Nodes of ``T_0(x)``.
     offset, reference : float
-        ``Y(reference) = offset``.
+        ``y = offset`` when every master is at its term's reference.
     kind : str
         Kind of the coupled coordinate (``translational``/``rotational``).
+    periodic : bool
+        ``T_0`` is periodic.
+    extra_terms : tuple of CouplingTerm
+        Terms 1.. (at most ``MAX_COUPLING_TERMS - 1``).
     """
 
     id: str
@@ -127,6 +188,19 @@ class Coupling:
     offset: float = 0.0
     reference: float = 0.0
     kind: str = "translational"
+    periodic: bool = False
+    extra_terms: tuple = ()
+
+    @property
+    def terms(self) -> tuple:
+        """Every term, the first one included (:class:`CouplingTerm`)."""
+        return (CouplingTerm(self.master, self.ratio_x, self.ratio, self.reference,
+                             self.periodic),) + tuple(self.extra_terms)
+
+    @property
+    def masters(self) -> tuple:
+        """The master coordinate of every term."""
+        return tuple(t.master for t in self.terms)
 
 
 @dataclass(frozen=True)
@@ -149,6 +223,67 @@ class Element:
     a: str
     b: str
     params: Mapping[str, Any] = field(default_factory=dict)
+
+
+def impact_stability_penetration(params) -> float:
+    """Penetration [m] at which the stability rule takes an impact element's tangent
+    stiffness ``e k delta^(e-1)``: where ``k delta^e = stability_force`` if that is given,
+    else ``penetration_depth`` (d_max); irrelevant (0) for ``e = 1`` (tangent ``k``).
+    A tabulated ``k(s)`` uses its largest value."""
+    e = float(params.get("exponent") or 1.0)
+    if e == 1.0:
+        return 0.0
+    fs = params.get("stability_force")
+    if fs is not None:
+        k = params["stiffness"]
+        kmax = float(np.max(k.y)) if isinstance(k, PositionTable) else float(k)
+        return float((float(fs) / kmax) ** (1.0 / e))
+    return float(params.get("penetration_depth") or 0.0)
+
+
+def _validate_new_element(e, f, src):
+    """Checks of the impact, belt and nonlinear_spring parameters (values in SI)."""
+    p = e.params
+
+    def bad(what, key, fix):
+        raise MachdynInputError(f"{e.type} '{e.id}': {what}", file=src, field=f"{f}.{key}",
+                                fix=fix)
+
+    if p.get("damping") is not None and p.get("damping_q") is not None:
+        bad("give damping or damping_q, not both", "damping", "keep one damping law")
+    for key in ("damping", "damping_q"):
+        val = p.get(key)
+        if val is not None and val < 0:
+            bad(f"{key} must be >= 0", key, "give a value >= 0")
+    if e.type == "impact":
+        if p["side"] not in (1.0, -1.0):
+            bad(f"side must be positive or negative, got {p['side']!r}", "side",
+                "side: positive closes for u = b - a > clearance, negative for u < -clearance")
+        if (p.get("clearance") or 0.0) < 0:
+            bad("clearance must be >= 0", "clearance", "give the free gap before contact")
+        expo = p.get("exponent") or 1.0
+        if expo < 1.0:
+            bad(f"exponent must be >= 1, got {expo}", "exponent", "give e >= 1 (1.5: Hertz)")
+        if p.get("damping") is not None and not (p.get("penetration_depth") or 0) > 0:
+            bad("damping (c_max) needs penetration_depth d_max > 0", "penetration_depth",
+                "add penetration_depth: {value: 0.001, unit: mm} (ADAMS' d)")
+        if expo != 1.0 and p.get("stability_force") is None and \
+                not (p.get("penetration_depth") or 0) > 0:
+            bad("with exponent != 1 the stability rule needs a scale of the tangent stiffness",
+                "stability_force", "give stability_force (the largest expected contact force) "
+                "or penetration_depth")
+    if e.type == "belt":
+        for key in ("radius_a", "radius_b", "span_stiffness"):
+            if not p[key] > 0:
+                bad(f"{key} must be > 0", key, "give a positive value")
+        if p["preload"] < 0:
+            bad("preload must be >= 0", "preload", "give the span pre-load tension T0 >= 0")
+    if e.type == "nonlinear_spring":
+        has_c = p.get("coefficients") is not None
+        has_t = p.get("force_deflection") is not None
+        if has_c == has_t:
+            bad("give coefficients or force_deflection (exactly one)", "coefficients",
+                "coefficients: {values: [k1, k2, k3], force_unit: N, length_unit: mm}")
 
 
 def _freeze(d):
@@ -341,12 +476,30 @@ class Model:
                                         fix="give a positive mass (kg) or inertia (kg*m^2)")
         dof_ids = {d.id for d in self.dofs}
         coords = set(self.coordinate_ids)
+        masters_ok = dof_ids | {i.id for i in self.inputs}
         for i, c in enumerate(self.couplings):
-            if c.master not in dof_ids:
+            terms = c.terms
+            if len(terms) > B.MAX_COUPLING_TERMS:
                 raise MachdynInputError(
-                    f"coupling '{c.id}' refers to unknown dof '{c.master}'", file=src,
-                    field=f"couplings[{i}].master",
-                    fix=f"use one of the dofs: {', '.join(sorted(dof_ids))}")
+                    f"coupling '{c.id}' has {len(terms)} terms, at most "
+                    f"{B.MAX_COUPLING_TERMS} are supported", file=src,
+                    field=f"couplings[{i}].terms", fix="combine terms over the same master")
+            for j, t in enumerate(terms):
+                fld = f"couplings[{i}].master" if not c.extra_terms \
+                    else f"couplings[{i}].terms[{j}].master"
+                if t.master not in masters_ok:
+                    raise MachdynInputError(
+                        f"coupling '{c.id}' refers to unknown dof '{t.master}'", file=src,
+                        field=fld, fix=f"use one of the dofs or inputs: "
+                                       f"{', '.join(sorted(masters_ok))}")
+                if t.periodic:
+                    why = periodic_table_mismatch(t.ratio_x, t.ratio)
+                    if why:
+                        raise MachdynInputError(
+                            f"coupling '{c.id}': {why}", file=src,
+                            field=fld.replace(".master", ".ratio"),
+                            fix="tabulate exactly one period with the last value equal to "
+                                "the first (or drop periodic: true)")
         el_ids = [e.id for e in self.elements]
         for i, e in enumerate(self.elements):
             f = f"elements[{i}]"
@@ -371,6 +524,13 @@ class Model:
                     raise MachdynInputError(
                         f"table of '{key}' is over unknown coordinate '{val.over}'", file=src,
                         field=f"{f}.{key}.over", fix=f"use one of: {', '.join(sorted(coords))}")
+                if isinstance(val, PositionTable) and val.periodic:
+                    why = periodic_table_mismatch(val.x, val.y)
+                    if why:
+                        raise MachdynInputError(
+                            f"{e.type} '{e.id}', {key}: {why}", file=src, field=f"{f}.{key}",
+                            fix="tabulate exactly one period with the last value equal to "
+                                "the first (or drop periodic: true)")
             if e.type == "coulomb_friction":
                 if e.b not in dof_ids or (e.a != GROUND and e.a not in
                                           {i.id for i in self.inputs}):
@@ -395,10 +555,26 @@ class Model:
                     if val is not None and not isinstance(val, PositionTable) and val < 0:
                         raise MachdynInputError(f"{key} must be >= 0", file=src,
                                                 field=f"{f}.{key}", fix="give a value >= 0")
-            if e.type == "gap_contact" and e.params["clearance_total"] < 0:
-                raise MachdynInputError("clearance_total must be >= 0", file=src,
-                                        field=f"{f}.clearance_total",
-                                        fix="give the total clearance g (contact at +-g/2)")
+            if e.type in ("impact", "belt", "nonlinear_spring"):
+                _validate_new_element(e, f, src)
+            if e.type == "gap_contact":
+                one_sided = e.params.get("side") is not None
+                if one_sided == (e.params.get("clearance_total") is not None):
+                    raise MachdynInputError(
+                        "give clearance_total (two-sided gap) or side (+ clearance: one-sided)",
+                        file=src, field=f"{f}.clearance_total",
+                        fix="clearance_total: g (contact at u = +-g/2), or side: positive|negative "
+                            "with clearance: the free gap on that side")
+                if one_sided and e.params["side"] not in (1.0, -1.0):
+                    raise MachdynInputError(f"side must be +1 or -1, got {e.params['side']!r}",
+                                            file=src, field=f"{f}.side",
+                                            fix="side: positive or negative")
+                gap = e.params.get("clearance_total") if not one_sided \
+                    else (e.params.get("clearance") or 0.0)
+                if gap < 0:
+                    key = "clearance" if one_sided else "clearance_total"
+                    raise MachdynInputError(f"{key} must be >= 0", file=src, field=f"{f}.{key}",
+                                            fix="give the clearance (>= 0)")
 
     # ------------------------------------------------------------------ compile
     def compile(self) -> "CompiledModel":
@@ -462,13 +638,20 @@ class CompiledModel:
             tables.append((np.asarray(x, float), np.asarray(y, float), mode))
             return len(tables) - 1
 
-        cp_master = np.array([dof_index[c.master] for c in model.couplings], np.int64)
-        cp_table = np.zeros(len(model.couplings), np.int64)
-        cp_c0 = np.zeros(len(model.couplings))
+        n_cp = len(model.couplings)
+        cp_master = np.zeros((n_cp, B.CP_WIDTH), np.int64)
+        cp_table = np.zeros((n_cp, B.MAX_COUPLING_TERMS), np.int64)
+        cp_c0 = np.zeros(n_cp)
         for j, c in enumerate(model.couplings):
-            cp_table[j] = add_table(c.ratio_x, c.ratio, 0)
-            table_coords.append((B.END_DOF, dof_index[c.master], float(np.min(c.ratio_x)),
-                                 float(np.max(c.ratio_x))))
+            cp_master[j, B.CP_N_TERMS] = len(c.terms)
+            for i, term in enumerate(c.terms):
+                kind, idx = endpoint(term.master)
+                cp_master[j, B.cp_kind_col(i)] = kind
+                cp_master[j, B.cp_idx_col(i)] = idx
+                cp_table[j, i] = add_table(term.ratio_x, term.ratio,
+                                           PERIODIC if term.periodic else HELD)
+                table_coords.append((kind, idx, float(np.min(term.ratio_x)),
+                                     float(np.max(term.ratio_x))))
         n_el = len(model.elements)
         fp = np.zeros((n_el, B.N_FLOAT))
         ip = np.full((n_el, B.N_INT), -1, np.int64)
@@ -484,7 +667,7 @@ class CompiledModel:
         def table_param(e, val, table_col, kind_col, idx_col):
             """Store a float or a PositionTable; returns the constant part."""
             if isinstance(val, PositionTable):
-                ip[e, table_col] = add_table(val.x, val.y, 0)
+                ip[e, table_col] = add_table(val.x, val.y, PERIODIC if val.periodic else HELD)
                 kind, idx = endpoint(val.over)
                 ip[e, kind_col] = kind
                 ip[e, idx_col] = idx
@@ -505,7 +688,11 @@ class CompiledModel:
                 fp[e, B.FP_U0] = float(p.get("offset") or 0.0)
                 fp[e, B.FP_PRELOAD] = float(p.get("preload") or 0.0)
             if el.type == "gap_contact":
-                fp[e, B.FP_GAP] = float(p["clearance_total"])
+                if p.get("side") is not None:
+                    fp[e, B.FP_SIDE] = float(p["side"])
+                    fp[e, B.FP_GAP] = float(p.get("clearance") or 0.0)
+                else:
+                    fp[e, B.FP_GAP] = float(p["clearance_total"])
                 hz = p.get("hertz")
                 if hz is not None:
                     if hz["law"] in ("point", "power"):
@@ -552,6 +739,35 @@ class CompiledModel:
             elif el.type == "external_force":
                 ip[e, B.IP_N_TABLE] = len(ext_laws)
                 ext_laws.append(p["law"])
+            elif el.type == "impact":
+                fp[e, B.FP_K] = table_param(e, p["stiffness"], B.IP_K_TABLE, B.IP_K_COORD_KIND,
+                                            B.IP_K_COORD_IDX)
+                fp[e, B.FP_SIDE] = float(p["side"])
+                fp[e, B.FP_GAP] = float(p.get("clearance") or 0.0)
+                fp[e, B.FP_EXPONENT] = float(p.get("exponent") or 1.0)
+                fp[e, B.FP_C] = float(p.get("damping") or 0.0)
+                fp[e, B.FP_DEPTH] = float(p.get("penetration_depth") or 0.0)
+                fp[e, B.FP_Q] = float(p.get("damping_q") or 0.0)
+                fp[e, B.FP_STAB] = impact_stability_penetration(p)
+            elif el.type == "belt":
+                fp[e, B.FP_K] = float(p["span_stiffness"])
+                fp[e, B.FP_PRELOAD] = float(p["preload"])
+                fp[e, B.FP_RA] = float(p["radius_a"])
+                fp[e, B.FP_RB] = float(p["radius_b"])
+                fp[e, B.FP_U0] = float(p.get("offset") or 0.0)
+                fp[e, B.FP_Q] = float(p.get("damping_q") or 0.0)
+                fp[e, B.FP_C] = float(p.get("damping") or 0.0)
+            elif el.type == "nonlinear_spring":
+                if p.get("force_deflection") is not None:
+                    d, f = p["force_deflection"]
+                    ip[e, B.IP_FORCE_TABLE] = add_table(d, f, EXTRAPOLATED)
+                else:
+                    fp[e, B.FP_K], fp[e, B.FP_K2], fp[e, B.FP_K3] = (float(c) for c in
+                                                                     p["coefficients"])
+                fp[e, B.FP_U0] = float(p.get("offset") or 0.0)
+                fp[e, B.FP_Q] = float(p.get("damping_q") or 0.0)
+                fp[e, B.FP_C] = float(p.get("damping") or 0.0)
+                fp[e, B.FP_STAB] = float(p.get("stability_deflection") or 0.0)
         obj = cls(model=model,
                    mass=np.array([d.mass for d in model.dofs], float),
                    w_init=np.array([d.position for d in model.dofs], float),
@@ -567,6 +783,14 @@ class CompiledModel:
         from machdyn.elements._tables import table_integral
         off, ln, tx, ty, tz, tm = self.tables
         for j, c in enumerate(self.model.couplings):
-            self.cp_c0[j] = c.offset - table_integral.py_func(
-                int(self.cp_table[j]), c.reference, off, ln, tx, ty, tz, tm)
+            c0 = c.offset
+            for i, term in enumerate(c.terms):
+                c0 -= table_integral.py_func(int(self.cp_table[j, i]), term.reference, off, ln,
+                                             tx, ty, tz, tm)
+            self.cp_c0[j] = c0
         return self
+
+    @property
+    def n_couplings(self) -> int:
+        """Number of coupled coordinates."""
+        return int(self.cp_master.shape[0])
