@@ -110,3 +110,38 @@ def test_power_law_contact_in_series_matches_root_for_palmgren_exponent():
         assert f == pytest.approx(f_ref, rel=1e-10)
         en_ref = quad(lambda x: hertz_series_force(x, K, kr, n)[0], 0.0, d, epsrel=1e-10)[0]
         assert en == pytest.approx(en_ref, rel=1e-7)
+
+
+def _series_root_50_digits(d, K, kr, n):
+    """(F, dF/dd, energy) of the power-law contact in series with a rib, to 50 digits:
+    Newton on h + (K/kr) h^n = d in decimal arithmetic (an independent second method)."""
+    from decimal import Decimal, localcontext
+    with localcontext() as ctx:
+        ctx.prec = 50
+        d, K, kr, n = Decimal(d), Decimal(K), Decimal(kr), Decimal(n)
+        a = K / kr
+        h = min(d, (d / a) ** (1 / n))
+        for _ in range(200):
+            step = (h + a * h ** n - d) / (1 + n * a * h ** (n - 1))
+            h -= step
+            if abs(step) < h * Decimal("1e-45"):
+                break
+        f = K * h ** n
+        kh = n * K * h ** (n - 1)
+        return (float(f), float(1 / (1 / kh + 1 / kr)),
+                float(f * h / (n + 1) + f * f / (2 * kr)))
+
+
+@pytest.mark.parametrize("K, kr, n", [
+    (2.4246e9, 6.92e7, 1.11111111111),   # paper 1's cam-roller line contact (reduced)
+    (8.0e9, 5.0e7, 1.5), (1e9, 1e9, 1.5), (1e12, 1e7, 1.5),  # Hertz point, rib- to contact-soft
+    (1e8, 1e9, 1 / 0.9), (1e10, 1e8, 2.0), (5e9, 5e7, 1.0)])
+def test_hertz_series_force_to_round_off_against_50_digit_root(K, kr, n):
+    # forces from 1 uN to 100 kN: the solve is exact to round-off (a few ulp), not 1e-10
+    forces = np.concatenate([np.geomspace(1e-6, 1e5, 23), np.linspace(10.0, 1500.0, 7)])
+    for force in forces:
+        d = (force / K) ** (1 / n) + force / kr
+        ref = _series_root_50_digits(d, K, kr, n)
+        got = hertz_series_force(d, K, kr, n)
+        for g, r in zip(got, ref):
+            assert g == pytest.approx(r, rel=4e-15, abs=0.0), (force, got, ref)

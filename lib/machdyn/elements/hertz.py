@@ -69,39 +69,54 @@ def hertz_series_force(deflection, coefficient, rib_stiffness, exponent=1.5):
 
     Notes
     -----
-    Newton on ``f(h) = h + K h^n / k_r - d`` from ``h0 = min(d, (k_r d / K)^{1/n})``, the
-    smaller of two upper bounds of the root (``f(h0) >= 0``; f is convex and increasing for
-    n >= 1, so the iterates decrease monotonically to the root; Newton converges
-    quadratically, so stopping at a step <= 1e-8 d leaves an error ~1e-16 d; <= 50 steps).
-    Three powers per call in the usual case (one for the start, one per Newton step but the
-    last): ``h0^(n-1) = (d/K k_r) / h0`` from the start itself, and after the last step
-    ``h^(n-1)`` is updated to first order in ``step/h`` (<= ~1e-7, so the neglected term
-    is ~1e-15 relative). The power law is most of the cost of a step of paper 1's model.
+    Solved for the contact approach ``h = d_h``, the root of ``f(h) = h + a h^n - d``
+    (``a = K/k_r``), by fourth-order steps: with ``s = h^(n-1)``, ``q = a s`` and the
+    relative step ``z`` (``h -> h (1 + z)``), ``f`` is expanded to third order in ``z``,
+    ``(1 + z) + q (1 + n z + C(n,2) z^2 + C(n,3) z^3) = d/h``, and inverted by series
+    reversion, ``z = u - A u^2 + (2 A^2 - B) u^3`` with ``u = (d/h - 1 - q)/(1 + n q)``,
+    ``A = q C(n,2)/(1 + n q)``, ``B = q C(n,3)/(1 + n q)`` (error O(z^4)). All derivatives
+    of ``h^n`` come from the one power ``s``, so a step costs one ``pow`` and one
+    division. Start: ``h0 = min(d, (k_r d / K)^{1/n})``, the smaller of two upper bounds
+    of the root, with ``s0 = (d/a)/h0`` free when the second is the smaller (a first
+    step without any new power). Stop after a step ``|z| <= 1e-4`` (the error left is
+    O(z^4) ~ 1e-16 relative); ``s`` is then carried through that step by its binomial
+    series to third order in ``z`` (error ~C(n-1,4) z^4 < 1e-17) instead of a new power.
+    Paper 1's element (n = 1/0.9, rib-dominated) needs two powers per call in all but
+    the smallest forces (the former Newton iteration: three to four); accuracy against a
+    50-digit root: <= ~1e-15 relative in force, tangent and energy
+    (``tests/test_elements.py::test_hertz_series_force_to_round_off_against_50_digit_root``).
     """
     if deflection <= 0.0:
         return 0.0, 0.0, 0.0
-    a = coefficient / rib_stiffness
-    # start from the smaller of two upper bounds of h: h <= d and K h^n <= k_r d
-    h = (deflection / a) ** (1.0 / exponent)
-    if h > deflection:
-        h = deflection
-        hn1 = h ** (exponent - 1.0)
+    n = exponent
+    k = rib_stiffness
+    a = coefficient / k
+    p = n - 1.0
+    b2 = 0.5 * n * p                     # C(n, 2)
+    b3 = b2 * (n - 2.0) / 3.0            # C(n, 3)
+    c2 = 0.5 * p * (p - 1.0)             # C(n-1, 2)
+    c3 = c2 * (p - 2.0) / 3.0            # C(n-1, 3)
+    h = (deflection / a) ** (1.0 / n)
+    if h < deflection:
+        s = deflection / (a * h)         # h^(n-1) = h^n / h with a h^n = d: no second power
     else:
-        hn1 = (deflection / a) / h       # h^(n-1) = h^n / h, h^n = d / a: no second power
+        h = deflection
+        s = h ** p
     for _ in range(50):
-        f = h + a * hn1 * h - deflection
-        step = f / (1.0 + exponent * a * hn1)
-        h_old = h
-        h -= step
-        if abs(step) <= 1e-8 * deflection:  # quadratic convergence: the error left is ~1e-16 d
-            # last step |step/h| <= ~1e-7: h^(n-1) to first order, exact to ~1e-15 relative
-            hn1 = hn1 * (1.0 - (exponent - 1.0) * step / h_old)
+        q = a * s
+        inv = 1.0 / (h * (1.0 + n * q))
+        u = (deflection - h * (1.0 + q)) * inv
+        qh = q * h * inv                 # q / (1 + n q)
+        z = u * (1.0 - b2 * qh * u + (2.0 * b2 * b2 * qh * qh - b3 * qh) * u * u)
+        h = h + h * z
+        if abs(z) <= 1e-4:
+            s = s * (1.0 + z * (p + z * (c2 + z * c3)))
             break
-        hn1 = h ** (exponent - 1.0)
-    force = coefficient * hn1 * h
-    kh = exponent * coefficient * hn1
-    tangent = 1.0 / (1.0 / kh + 1.0 / rib_stiffness) if kh > 0.0 else 0.0
-    energy = force * h / (exponent + 1.0) + 0.5 * force * force / rib_stiffness
+        s = h ** p
+    q = a * s
+    force = k * q * h                    # K h^n
+    tangent = n * k * q / (1.0 + n * q)  # 1/(1/k_h + 1/k_r), k_h = n K h^(n-1) = n k q
+    energy = force * (h / (n + 1.0) + 0.5 * force / k)
     return force, tangent, energy
 
 
