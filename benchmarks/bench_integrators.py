@@ -76,13 +76,19 @@ def _err(a, ref):
     return float(np.max(np.abs(a[:n] - ref[:n])) / scale) if scale > 0 else 0.0
 
 
-def _timed(fn, repeat=3):
-    best = np.inf
+def _timed(fn, repeat=3, cpu=None):
+    """Best wall time of ``repeat`` calls (and the result); with a list ``cpu``, the best
+    CPU time of this process (``time.process_time``) is appended to it: on a machine shared
+    with other jobs the wall time includes waiting for a core, the CPU time does not."""
+    best = best_cpu = np.inf
     res = None
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         res = fn()
         best = min(best, time.perf_counter() - t0)
+        best_cpu = min(best_cpu, time.process_time() - c0)
+    if cpu is not None:
+        cpu.append(best_cpu)
     return best, res
 
 
@@ -149,7 +155,8 @@ def main(argv=None, out=print):
     from machdyn.models.simulate import _INPUT_CACHE
     _INPUT_CACHE.clear()
     t_first, _ = _timed(lambda: sim_run("specialised"), 1)   # inputs sampled (cache empty)
-    t_e2e, _ = _timed(lambda: sim_run("specialised"), reps)
+    cpu = []
+    t_e2e, _ = _timed(lambda: sim_run("specialised"), reps, cpu)
     t_e2e_gen, _ = _timed(lambda: sim_run("generic"), reps)
     t_all, _ = _timed(lambda: simulate(model, t_run, output_rate_hz=FS_OUT).to_dataframe(), 2)
     n_rev = t_run / REV_S
@@ -159,6 +166,11 @@ def main(argv=None, out=print):
                  f"inputs sampled {t_first / n_rev * 1e3:.2f}; every history + DataFrame "
                  f"{t_all / n_rev * 1e3:.2f}; generic kernel {t_e2e_gen / n_rev * 1e3:.2f}; "
                  f"hand-written kernel alone {t_hand / n * 7200 * 1e3:.2f} ms/rev)"))
+    rows.append(("simulate() per revolution, CPU time of this process / 1 ms target",
+                 cpu[0] / n_rev / 1e-3,
+                 f"{cpu[0] / n_rev * 1e3:.2f} ms/rev (the row above without the time spent "
+                 f"waiting for a core; load average {os.getloadavg()[0]:.1f} on "
+                 f"{os.cpu_count()} cpus)"))
 
     # 3. equal accuracy
     t_acc = 0.01 if smoke else REV_S
