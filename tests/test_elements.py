@@ -145,3 +145,27 @@ def test_hertz_series_force_to_round_off_against_50_digit_root(K, kr, n):
         got = hertz_series_force(d, K, kr, n)
         for g, r in zip(got, ref):
             assert g == pytest.approx(r, rel=4e-15, abs=0.0), (force, got, ref)
+
+
+@pytest.mark.parametrize("K, kr, n", [
+    (2.4246e9, 6.92e7, 1.11111111111), (8.0e9, 5.0e7, 1.5), (1e12, 1e7, 1.5), (1e10, 1e8, 2.0)])
+def test_tabulated_start_gives_the_root_to_round_off(K, kr, n):
+    # the solve from the nearest node of a root table (no power) against the 50-digit root,
+    # inside the table and outside it (solved from scratch there)
+    from machdyn.elements.hertz import (NODES_PER_OCTAVE, hertz_series_force_tabulated,
+                                        series_node_index, series_root_nodes)
+    nodes = series_root_nodes(K, kr, n, d_min_m=1e-10, d_max_m=1e-3)
+    d_nodes, h_nodes, s_nodes = nodes
+    # the nodes are exact roots and evenly spaced in each binade's mantissa
+    np.testing.assert_allclose(h_nodes + K / kr * h_nodes ** n, d_nodes, rtol=1e-15, atol=0)
+    assert np.max(np.diff(np.log2(d_nodes))) <= 1.0 / (NODES_PER_OCTAVE / 2) + 1e-12
+    forces = np.concatenate([np.geomspace(1e-6, 1e5, 23), np.linspace(10.0, 1500.0, 7)])
+    for force in forces:
+        d = (force / K) ** (1 / n) + force / kr
+        j = series_node_index(d, d_nodes[0], d_nodes.size)
+        if j >= 0:   # the nearest node: within 1/(2 N) of d
+            assert abs(d_nodes[j] / d - 1) <= 1.0 / (2 * NODES_PER_OCTAVE) + 1e-12
+        ref = _series_root_50_digits(d, K, kr, n)
+        got = hertz_series_force_tabulated(d, K, kr, n, *nodes)
+        for g, r in zip(got, ref):
+            assert g == pytest.approx(r, rel=4e-15, abs=0.0), (force, j, got, ref)

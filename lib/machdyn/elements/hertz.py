@@ -23,7 +23,16 @@ import numpy as np
 from numba import njit
 
 __all__ = ["hertz_point_force", "hertz_series_force", "hertz_point_coefficient",
-           "palmgren_line_deflection", "series_force_deflection_table"]
+           "palmgren_line_deflection", "series_force_deflection_table",
+           "series_contact_approach", "series_root_nodes", "series_node_index",
+           "hertz_series_force_near", "hertz_series_force_tabulated", "NODES_PER_OCTAVE"]
+
+#: Nodes per octave of the total deflection in a :func:`series_root_nodes` table: node
+#: ``j`` sits at ``d_j = (1/2 + (j mod N)/(2 N)) 2^(e_0 + j div N)`` (``N`` this number),
+#: i.e. evenly in the mantissa of each binade, so :func:`series_node_index` finds the
+#: nearest node from the float's exponent and mantissa (``math.frexp``) without a log. The
+#: nearest node is within 1/(2 N) = 0.8 % of any ``d`` in the table's range.
+NODES_PER_OCTAVE = 64
 
 
 @njit(cache=True)
@@ -88,6 +97,30 @@ def hertz_series_force(deflection, coefficient, rib_stiffness, exponent=1.5):
     """
     if deflection <= 0.0:
         return 0.0, 0.0, 0.0
+    h, s = series_contact_approach(deflection, coefficient, rib_stiffness, exponent)
+    return _series_outputs(h, s, coefficient / rib_stiffness, rib_stiffness, exponent)
+
+
+@njit(cache=True)
+def series_contact_approach(deflection, coefficient, rib_stiffness, exponent=1.5):
+    """Contact approach ``h = d_h`` [m] and ``h^(n-1)`` of a power-law contact in series
+    with a rib, at the total deflection ``d = h + K h^n / k_r`` (``d > 0``); the root solve
+    of :func:`hertz_series_force` (see its Notes).
+
+    Parameters
+    ----------
+    deflection : float
+        Total deflection ``d`` [m] (> 0).
+    coefficient, rib_stiffness, exponent : float
+        ``K`` [N/m^n], ``k_r`` [N/m], ``n``.
+
+    Returns
+    -------
+    h : float
+        Contact approach [m].
+    s : float
+        ``h^(n-1)`` [m^(n-1)].
+    """
     n = exponent
     k = rib_stiffness
     a = coefficient / k
@@ -113,11 +146,149 @@ def hertz_series_force(deflection, coefficient, rib_stiffness, exponent=1.5):
             s = s * (1.0 + z * (p + z * (c2 + z * c3)))
             break
         s = h ** p
+    return h, s
+
+
+@njit(cache=True, inline="always")
+def _series_outputs(h, s, a, k, n):
+    """(force, tangent, energy) of the series contact from its approach ``h`` and
+    ``s = h^(n-1)`` (``a = K/k_r``, ``k = k_r``)."""
     q = a * s
     force = k * q * h                    # K h^n
     tangent = n * k * q / (1.0 + n * q)  # 1/(1/k_h + 1/k_r), k_h = n K h^(n-1) = n k q
     energy = force * (h / (n + 1.0) + 0.5 * force / k)
     return force, tangent, energy
+
+
+def series_root_nodes(coefficient, rib_stiffness, exponent=1.5, d_min_m=1e-13, d_max_m=1e-2):
+    """Exact roots ``(h_j, h_j^(n-1))`` of the series contact at tabulated total deflections.
+
+    The start table of :func:`hertz_series_force_near`, built once per element (at load
+    time): from the nearest node a call needs no power at all.
+
+    Parameters
+    ----------
+    coefficient, rib_stiffness, exponent : float
+        ``K`` [N/m^n], ``k_r`` [N/m], ``n``.
+    d_min_m, d_max_m : float
+        Range of total deflection covered [m] (whole binades around it); outside it
+        :func:`hertz_series_force_tabulated` solves from scratch.
+
+    Returns
+    -------
+    deflection_m, approach_m, approach_pow : numpy.ndarray
+        ``d_j`` [m] (layout: :data:`NODES_PER_OCTAVE`), ``h_j`` [m] and ``h_j^(n-1)``.
+    """
+    n_oct = NODES_PER_OCTAVE
+    e0 = math.frexp(float(d_min_m))[1]
+    e1 = math.frexp(float(d_max_m))[1]
+    j = np.arange((e1 - e0 + 1) * n_oct)
+    d = (0.5 + (j % n_oct) / (2.0 * n_oct)) * np.ldexp(1.0, e0 + j // n_oct)
+    h = np.array([series_contact_approach(float(x), float(coefficient), float(rib_stiffness),
+                                          float(exponent))[0] for x in d])
+    return d, h, h ** (float(exponent) - 1.0)
+
+
+@njit(cache=True)
+def series_node_index(deflection, first_node_m, n_nodes):
+    """Index of the node of a :func:`series_root_nodes` table nearest to ``deflection``
+    [m] (``first_node_m`` its first node), -1 outside the table."""
+    m, e = math.frexp(deflection)
+    e0 = math.frexp(first_node_m)[1]
+    j = (e - e0) * NODES_PER_OCTAVE + int((m - 0.5) * (2.0 * NODES_PER_OCTAVE) + 0.5)
+    return j if 0 <= j < n_nodes else -1
+
+
+@njit(cache=True)
+def hertz_series_force_near(deflection, coefficient, rib_stiffness, exponent, h0, s0):
+    """:func:`hertz_series_force` from a nearby exact root, without any power.
+
+    Parameters
+    ----------
+    deflection : float
+        Total deflection ``d`` [m] (> 0).
+    coefficient, rib_stiffness, exponent : float
+        ``K`` [N/m^n], ``k_r`` [N/m], ``n``.
+    h0, s0 : float
+        An exact pair ``h0`` [m], ``s0 = h0^(n-1)`` close to the root (within ~2 %), e.g.
+        the nearest node of :func:`series_root_nodes`.
+
+    Returns
+    -------
+    force, tangent, energy : float
+        As :func:`hertz_series_force` (the same values to round-off).
+
+    Notes
+    -----
+    One fourth-order step from ``h0`` (the series reversion of
+    :func:`hertz_series_force`, Notes; relative step ``z``, error ~z^4, 4e-9 at the 0.8 %
+    of the nearest node); ``h^(n-1)`` carried to the new point by its binomial series to
+    degree 8 (truncation ~C(n-1, 9) z^9 < 1e-17 for |z| <= 2 %); then a third-order step
+    (error ~(4e-9)^3) with ``s`` carried to second order. No ``pow``: about half the cost
+    of the solve from scratch. A start more than 2 % away falls back to
+    :func:`hertz_series_force`.
+    """
+    if deflection <= 0.0:
+        return 0.0, 0.0, 0.0
+    n = exponent
+    k = rib_stiffness
+    a = coefficient / k
+    p = n - 1.0
+    b2 = 0.5 * n * p
+    b3 = b2 * (n - 2.0) / 3.0
+    h = h0
+    s = s0
+    q = a * s
+    inv = 1.0 / (h * (1.0 + n * q))
+    u = (deflection - h * (1.0 + q)) * inv
+    qh = q * h * inv
+    z = u * (1.0 - b2 * qh * u + (2.0 * b2 * b2 * qh * qh - b3 * qh) * u * u)
+    if not (h0 > 0.0 and abs(z) <= 0.02):
+        return hertz_series_force(deflection, coefficient, rib_stiffness, exponent)
+    h = h + h * z
+    c1 = p                               # C(n-1, j), j = 1 ... 8
+    c2 = c1 * (p - 1.0) / 2.0
+    c3 = c2 * (p - 2.0) / 3.0
+    c4 = c3 * (p - 3.0) / 4.0
+    c5 = c4 * (p - 4.0) / 5.0
+    c6 = c5 * (p - 5.0) / 6.0
+    c7 = c6 * (p - 6.0) / 7.0
+    c8 = c7 * (p - 7.0) / 8.0
+    s = s * (1.0 + z * (c1 + z * (c2 + z * (c3 + z * (c4 + z * (c5 + z * (c6 + z * (
+        c7 + z * c8))))))))
+    q = a * s
+    inv = 1.0 / (h * (1.0 + n * q))
+    u = (deflection - h * (1.0 + q)) * inv
+    z = u * (1.0 - b2 * q * h * inv * u)
+    h = h + h * z
+    s = s * (1.0 + z * (c1 + z * c2))
+    return _series_outputs(h, s, a, k, n)
+
+
+@njit(cache=True)
+def hertz_series_force_tabulated(deflection, coefficient, rib_stiffness, exponent,
+                                 node_deflection, node_approach, node_pow):
+    """:func:`hertz_series_force` started from the nearest node of a
+    :func:`series_root_nodes` table (from scratch outside it).
+
+    Parameters
+    ----------
+    deflection, coefficient, rib_stiffness, exponent : float
+        As :func:`hertz_series_force`.
+    node_deflection, node_approach, node_pow : numpy.ndarray
+        The table of :func:`series_root_nodes` for these ``K``, ``k_r``, ``n``.
+
+    Returns
+    -------
+    force, tangent, energy : float
+    """
+    if deflection <= 0.0:
+        return 0.0, 0.0, 0.0
+    j = series_node_index(deflection, node_deflection[0], node_deflection.size)
+    if j < 0:
+        return hertz_series_force(deflection, coefficient, rib_stiffness, exponent)
+    return hertz_series_force_near(deflection, coefficient, rib_stiffness, exponent,
+                                   node_approach[j], node_pow[j])
 
 
 def hertz_point_coefficient(force_n, deflection_m, exponent=1.5):
