@@ -98,7 +98,7 @@ def main(argv=None, out=print):
                     help="tiny sizes, no compile subprocesses (CI smoke test)")
     args = ap.parse_args([] if argv is None else argv)
     smoke = args.smoke
-    from handwritten_dalpiaz1992 import run_handwritten
+    from handwritten_dalpiaz1992 import hertz_nodes, run_handwritten
 
     from machdyn.integrators.fd_kernel import channel_count, fd_kernel, work_buffer
     from machdyn.integrators.specialise import max_kernel_signatures, specialised_kernel
@@ -125,9 +125,9 @@ def main(argv=None, out=print):
         kern(dt, n, block, cm.mass, cm.w_init, cm.v_init, xin, vin, fext, *cm.arrays, buf, wk)
         return buf
 
-    def hand_run():
+    def hand_run(nodes=None):
         buf = np.zeros((n // block, nch))
-        run_handwritten(cm, dt, n, block, xin, vin, buf)
+        run_handwritten(cm, dt, n, block, xin, vin, buf, hertz_nodes=nodes)
         return buf
 
     reps = 2 if smoke else 5
@@ -146,6 +146,14 @@ def main(argv=None, out=print):
                  f"{n} steps; outputs agree to {agree:.1g} (all 28 channels)"))
     rows.append(("per step: generic kernel / hand-written numba kernel", t_gen / t_hand,
                  f"{t_gen / n * 1e9:.0f} ns/step; specialised == generic bit for bit"))
+    # what the Hertz solve from a root-node table (machdyn.elements.hertz, not yet wired
+    # into the library kernels) would save: the hand-written kernel with it
+    nodes = hertz_nodes(cm)
+    t_tab, o_tab = _timed(lambda: hand_run(nodes), reps)
+    agree_tab = float(np.max(np.abs(o_hand - o_tab) / scale))
+    rows.append(("per step: hand-written, Hertz from a root-node table / hand-written",
+                 t_tab / t_hand, f"{t_tab / n * 1e9:.0f} ns/step, {t_tab / n * 7200 * 1e3:.2f} "
+                 f"ms/rev; outputs agree to {agree_tab:.1g} (round-off, grown by the contacts)"))
 
     # 2. simulate() end to end per revolution
     def sim_run(kernel):

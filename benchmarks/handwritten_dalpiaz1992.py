@@ -24,10 +24,11 @@ from machdyn.elements import base as B
 from machdyn.elements._tables import table_integral, table_lookup
 from machdyn.elements.friction import coulomb_capacity, coulomb_step_force
 from machdyn.elements.gap import gap_penetration
-from machdyn.elements.hertz import hertz_series_force
+from machdyn.elements.hertz import (hertz_series_force, hertz_series_force_tabulated,
+                                    series_root_nodes)
 from machdyn.elements.squeeze import squeeze_gap_damping
 
-__all__ = ["handwritten_kernel", "check_structure", "run_handwritten"]
+__all__ = ["handwritten_kernel", "check_structure", "run_handwritten", "hertz_nodes"]
 
 
 def check_structure(cm):
@@ -49,7 +50,7 @@ def check_structure(cm):
 @njit(_nrt=False)
 def handwritten_kernel(dt, n_samples, block, mass, w_init, v_init, in_x, in_v, fp, t_tab,
                        k_tab, r_tab, c0, tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode,
-                       out, acc):
+                       out, acc, hertz_nodes_d, hertz_nodes_h, hertz_nodes_s):
     """Integrate paper 1's 3-dof model (fixed structure); channels as ``fd_kernel``.
 
     Parameters
@@ -74,6 +75,12 @@ def handwritten_kernel(dt, n_samples, block, mass, w_init, v_init, in_x, in_v, f
         ``(n_samples // block, 28)`` output rows (the channels of ``fd_kernel``).
     acc : numpy.ndarray
         ``(28,)`` scratch (zeros).
+    hertz_nodes_d, hertz_nodes_h, hertz_nodes_s : numpy.ndarray
+        Empty: the cam-roller Hertz solve from scratch (:func:`hertz_series_force`, what
+        the library kernels do); else a :func:`series_root_nodes` table of the contact and
+        the power-free solve from its nearest node
+        (:func:`hertz_series_force_tabulated`, round-off equal; not yet in the library
+        kernels).
 
     Returns
     -------
@@ -88,6 +95,7 @@ def handwritten_kernel(dt, n_samples, block, mass, w_init, v_init, in_x, in_v, f
     q1 = fp[0, B.FP_Q]
     hk = fp[0, B.FP_HERTZ_K]
     hn = fp[0, B.FP_HERTZ_N]
+    tabulated = hertz_nodes_d.size > 0
     eta = fp[0, B.FP_ETA]
     blen = fp[0, B.FP_LEN]
     dia = fp[0, B.FP_DIA]
@@ -148,7 +156,11 @@ def handwritten_kernel(dt, n_samples, block, mass, w_init, v_init, in_x, in_v, f
         s1 = 0.0
         if pen != 0.0:
             s1 = 1.0 if pen > 0.0 else -1.0
-            fm, kt, en = hertz_series_force(abs(pen), hk, k1, hn)
+            if tabulated:
+                fm, kt, en = hertz_series_force_tabulated(abs(pen), hk, k1, hn, hertz_nodes_d,
+                                                          hertz_nodes_h, hertz_nodes_s)
+            else:
+                fm, kt, en = hertz_series_force(abs(pen), hk, k1, hn)
             c = q1 * kt
             f1 = -s1 * fm - c * du
             e_pot += en
@@ -269,11 +281,22 @@ def handwritten_kernel(dt, n_samples, block, mass, w_init, v_init, in_x, in_v, f
     return row
 
 
-def run_handwritten(cm, dt, n_samples, block, in_x, in_v, out, w0=None, v0=None):
-    """Call :func:`handwritten_kernel` with the arrays of the compiled model ``cm``."""
+def hertz_nodes(cm):
+    """The :func:`series_root_nodes` table of ``cm``'s cam-roller contact (1 pm - 1 mm)."""
+    fp = cm.el_fp
+    return series_root_nodes(fp[0, B.FP_HERTZ_K], fp[0, B.FP_K], fp[0, B.FP_HERTZ_N],
+                             d_min_m=1e-12, d_max_m=1e-3)
+
+
+def run_handwritten(cm, dt, n_samples, block, in_x, in_v, out, w0=None, v0=None,
+                    hertz_nodes=None):
+    """Call :func:`handwritten_kernel` with the arrays of the compiled model ``cm``
+    (``hertz_nodes``: a table of :func:`hertz_nodes`, the cam-roller Hertz solve from it)."""
     check_structure(cm)
+    nodes = (np.zeros(0),) * 3 if hertz_nodes is None else hertz_nodes
     return handwritten_kernel(dt, n_samples, block, cm.mass,
                               cm.w_init if w0 is None else w0, cm.v_init if v0 is None else v0,
                               in_x, in_v, cm.el_fp, int(cm.cp_table[0]),
                               int(cm.el_ip[2, B.IP_K_TABLE]), int(cm.el_ip[3, B.IP_RATIO_TABLE]),
-                              float(cm.cp_c0[0]), *cm.tables, out, np.zeros(out.shape[1]))
+                              float(cm.cp_c0[0]), *cm.tables, out, np.zeros(out.shape[1]),
+                              *nodes)
