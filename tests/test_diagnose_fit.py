@@ -171,3 +171,22 @@ def test_a_wrong_angle_offset_of_a_few_samples_is_reestimated_with_the_fit(paper
     assert wrong.heldout_nrmse_after == pytest.approx(right.heldout_nrmse_after, rel=0.02)
     g_r, g_w = (f.params["clearance_total"] for f in fits)
     assert abs(g_w["value"] - g_r["value"]) < 0.5 * g_r["std"]
+
+
+def test_stability_memo_returns_the_sweep_of_the_same_values_only(paper1):
+    # the memo of the fit's bounds (_stability_of) keys on the values, not the Model object:
+    # a second object with the same values hits it; any edited value is swept anew and
+    # gives exactly what stable_time_step gives
+    from machdyn.diagnose._fit import _stability_of
+    from machdyn.integrators.stability import stable_time_step
+    first = _stability_of(paper1)
+    assert first == stable_time_step(paper1)
+    same = paper1.with_params("lever", stiffness=paper1.element("lever").params["stiffness"])
+    assert same is not paper1 and _stability_of(same) is first
+    stiff = paper1.with_params("lever", stiffness=4.0 * paper1.element("lever").params["stiffness"])
+    lim = _stability_of(stiff)
+    assert lim == stable_time_step(stiff) and lim.dt_max_s < first.dt_max_s
+    # a value the sweep does not read (the clearance: gaps count as closed) is a new key, same limit
+    heavy = paper1.with_params("cam_roller", clearance_total=2.0 * paper1.element(
+        "cam_roller").params["clearance_total"])
+    assert _stability_of(heavy) == stable_time_step(heavy)

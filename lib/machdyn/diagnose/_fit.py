@@ -45,7 +45,9 @@ from __future__ import annotations
 
 import copyreg
 import dataclasses
+import hashlib
 import time
+from collections import OrderedDict
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
@@ -677,6 +679,35 @@ MIN_DT_RATIO = 0.1
 BOUND_BISECTIONS = 6
 
 
+#: Stability limits by the compiled model's values (:func:`_stability_of`): the base model
+#: recurs in every candidate's bounds and a hypothesis' start value often equals it.
+_STABILITY_CACHE: "OrderedDict[bytes, object]" = OrderedDict()
+_STABILITY_CACHE_SIZE = 512
+
+
+def _stability_of(model):
+    """:func:`stable_time_step` of ``model``, memoised on a digest of every array the
+    sweep reads (masses, initial positions, element/coupling/table arrays, the swept
+    coordinates): the same values give the same limit, whichever Model object holds them."""
+    cm = model.compile() if hasattr(model, "compile") else model
+    h = hashlib.sha1()
+    for arr in (cm.mass, cm.w_init) + tuple(cm.arrays):
+        a = np.ascontiguousarray(arr)
+        h.update(repr((a.dtype.str, a.shape)).encode())
+        h.update(a.tobytes())
+    h.update(repr((cm.table_coords, len(cm.model.inputs))).encode())
+    key = h.digest()
+    lim = _STABILITY_CACHE.get(key)
+    if lim is None:
+        lim = stable_time_step(cm)
+        _STABILITY_CACHE[key] = lim
+        while len(_STABILITY_CACHE) > _STABILITY_CACHE_SIZE:
+            _STABILITY_CACHE.popitem(last=False)
+    else:
+        _STABILITY_CACHE.move_to_end(key)
+    return lim
+
+
 def _stable_bounds(hyp, model, where, params, free, predictor):
     """Narrow the bounds so every corner keeps dt >= MIN_DT_RATIO x the base model's dt."""
     import dataclasses as dc
@@ -688,7 +719,7 @@ def _stable_bounds(hyp, model, where, params, free, predictor):
         if key not in memo:
             try:
                 edited = model if vals is None else hyp.apply(model, where, vals)
-                memo[key] = stable_time_step(edited)
+                memo[key] = _stability_of(edited)
             except (MachdynInputError, ValueError):
                 memo[key] = None
         return memo[key]
