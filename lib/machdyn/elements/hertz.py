@@ -8,8 +8,10 @@ stiffness ``k_r``:
 * power law ``F = K d_h^n``: the Hertz point contact ``n = 3/2`` (Johnson, *Contact
   Mechanics*, 1985, Ch. 4) or, for a roller on a cam rib (a line contact, "nearly linear",
   Johnson pp. 129-131), Palmgren's empirical line-contact law ``d = 3.84e-5 Q^0.9 / l^0.8``
-  (mm, N, mm; steel), i.e. ``n = 1/0.9``; total deflection ``d = d_h + F/k_r`` solved for F by
-  Newton (:func:`hertz_series_force`).
+  (mm, N, mm; steel), i.e. ``n = 1/0.9``; total deflection ``d = d_h + F/k_r`` solved for F
+  to round-off by fourth-order steps (:func:`hertz_series_force`, two powers per call), or
+  without any power from the nearest node of a table of exact roots built once
+  (:func:`series_root_nodes`, :func:`hertz_series_force_tabulated`).
 * tabulated law: a linearised, force-dependent contact stiffness ``k_h(F)`` (e.g. the
   nearly linear line-contact law of a roller, Johnson pp. 129-131) is integrated once at
   load time to a force-deflection curve and folded in series with ``k_r`` exactly
