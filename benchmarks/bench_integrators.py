@@ -76,13 +76,19 @@ def _err(a, ref):
     return float(np.max(np.abs(a[:n] - ref[:n])) / scale) if scale > 0 else 0.0
 
 
-def _timed(fn, repeat=3):
-    best = np.inf
+def _timed(fn, repeat=3, cpu=None):
+    """Best wall time of ``repeat`` calls (and the result); with a list ``cpu``, the best
+    CPU time of this process (``time.process_time``) is appended to it: on a machine shared
+    with other jobs the wall time includes waiting for a core, the CPU time does not."""
+    best = best_cpu = np.inf
     res = None
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         res = fn()
         best = min(best, time.perf_counter() - t0)
+        best_cpu = min(best_cpu, time.process_time() - c0)
+    if cpu is not None:
+        cpu.append(best_cpu)
     return best, res
 
 
@@ -92,7 +98,7 @@ def main(argv=None, out=print):
                     help="tiny sizes, no compile subprocesses (CI smoke test)")
     args = ap.parse_args([] if argv is None else argv)
     smoke = args.smoke
-    from handwritten_dalpiaz1992 import run_handwritten
+    from handwritten_dalpiaz1992 import hertz_nodes, run_handwritten
 
     from machdyn.integrators.fd_kernel import channel_count, fd_kernel, work_buffer
     from machdyn.integrators.specialise import max_kernel_signatures, specialised_kernel
@@ -120,9 +126,9 @@ def main(argv=None, out=print):
              *cm.arrays, buf, wk)
         return buf
 
-    def hand_run():
+    def hand_run(nodes=None):
         buf = np.zeros((n // block, nch))
-        run_handwritten(cm, dt, n, block, xin, vin, buf)
+        run_handwritten(cm, dt, n, block, xin, vin, buf, hertz_nodes=nodes)
         return buf
 
     reps = 2 if smoke else 5
@@ -141,6 +147,14 @@ def main(argv=None, out=print):
                  f"{n} steps; outputs agree to {agree:.1g} (all 28 channels)"))
     rows.append(("per step: generic kernel / hand-written numba kernel", t_gen / t_hand,
                  f"{t_gen / n * 1e9:.0f} ns/step; specialised == generic bit for bit"))
+    # what the Hertz solve from a root-node table (machdyn.elements.hertz, not yet wired
+    # into the library kernels) would save: the hand-written kernel with it
+    nodes = hertz_nodes(cm)
+    t_tab, o_tab = _timed(lambda: hand_run(nodes), reps)
+    agree_tab = float(np.max(np.abs(o_hand - o_tab) / scale))
+    rows.append(("per step: hand-written, Hertz from a root-node table / hand-written",
+                 t_tab / t_hand, f"{t_tab / n * 1e9:.0f} ns/step, {t_tab / n * 7200 * 1e3:.2f} "
+                 f"ms/rev; outputs agree to {agree_tab:.1g} (round-off, grown by the contacts)"))
 
     # 2. simulate() end to end per revolution
     def sim_run(kernel):
@@ -150,7 +164,8 @@ def main(argv=None, out=print):
     from machdyn.models.simulate import _INPUT_CACHE
     _INPUT_CACHE.clear()
     t_first, _ = _timed(lambda: sim_run("specialised"), 1)   # inputs sampled (cache empty)
-    t_e2e, _ = _timed(lambda: sim_run("specialised"), reps)
+    cpu = []
+    t_e2e, _ = _timed(lambda: sim_run("specialised"), reps, cpu)
     t_e2e_gen, _ = _timed(lambda: sim_run("generic"), reps)
     t_all, _ = _timed(lambda: simulate(model, t_run, output_rate_hz=FS_OUT).to_dataframe(), 2)
     n_rev = t_run / REV_S
@@ -160,6 +175,11 @@ def main(argv=None, out=print):
                  f"inputs sampled {t_first / n_rev * 1e3:.2f}; every history + DataFrame "
                  f"{t_all / n_rev * 1e3:.2f}; generic kernel {t_e2e_gen / n_rev * 1e3:.2f}; "
                  f"hand-written kernel alone {t_hand / n * 7200 * 1e3:.2f} ms/rev)"))
+    rows.append(("simulate() per revolution, CPU time of this process / 1 ms target",
+                 cpu[0] / n_rev / 1e-3,
+                 f"{cpu[0] / n_rev * 1e3:.2f} ms/rev (the row above without the time spent "
+                 f"waiting for a core; load average {os.getloadavg()[0]:.1f} on "
+                 f"{os.cpu_count()} cpus)"))
 
     # 3. equal accuracy
     t_acc = 0.01 if smoke else REV_S

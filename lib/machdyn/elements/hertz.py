@@ -8,8 +8,10 @@ stiffness ``k_r``:
 * power law ``F = K d_h^n``: the Hertz point contact ``n = 3/2`` (Johnson, *Contact
   Mechanics*, 1985, Ch. 4) or, for a roller on a cam rib (a line contact, "nearly linear",
   Johnson pp. 129-131), Palmgren's empirical line-contact law ``d = 3.84e-5 Q^0.9 / l^0.8``
-  (mm, N, mm; steel), i.e. ``n = 1/0.9``; total deflection ``d = d_h + F/k_r`` solved for F by
-  Newton (:func:`hertz_series_force`).
+  (mm, N, mm; steel), i.e. ``n = 1/0.9``; total deflection ``d = d_h + F/k_r`` solved for F
+  to round-off by fourth-order steps (:func:`hertz_series_force`, two powers per call), or
+  without any power from the nearest node of a table of exact roots built once
+  (:func:`series_root_nodes`, :func:`hertz_series_force_tabulated`).
 * tabulated law: a linearised, force-dependent contact stiffness ``k_h(F)`` (e.g. the
   nearly linear line-contact law of a roller, Johnson pp. 129-131) is integrated once at
   load time to a force-deflection curve and folded in series with ``k_r`` exactly
@@ -23,7 +25,16 @@ import numpy as np
 from numba import njit
 
 __all__ = ["hertz_point_force", "hertz_series_force", "hertz_point_coefficient",
-           "palmgren_line_deflection", "series_force_deflection_table"]
+           "palmgren_line_deflection", "series_force_deflection_table",
+           "series_contact_approach", "series_root_nodes", "series_node_index",
+           "hertz_series_force_near", "hertz_series_force_tabulated", "NODES_PER_OCTAVE"]
+
+#: Nodes per octave of the total deflection in a :func:`series_root_nodes` table: node
+#: ``j`` sits at ``d_j = (1/2 + (j mod N)/(2 N)) 2^(e_0 + j div N)`` (``N`` this number),
+#: i.e. evenly in the mantissa of each binade, so :func:`series_node_index` finds the
+#: nearest node from the float's exponent and mantissa (``math.frexp``) without a log. The
+#: nearest node is within 1/(2 N) = 0.8 % of any ``d`` in the table's range.
+NODES_PER_OCTAVE = 64
 
 
 @njit(cache=True)
@@ -69,40 +80,217 @@ def hertz_series_force(deflection, coefficient, rib_stiffness, exponent=1.5):
 
     Notes
     -----
-    Newton on ``f(h) = h + K h^n / k_r - d`` from ``h0 = min(d, (k_r d / K)^{1/n})``, the
-    smaller of two upper bounds of the root (``f(h0) >= 0``; f is convex and increasing for
-    n >= 1, so the iterates decrease monotonically to the root; Newton converges
-    quadratically, so stopping at a step <= 1e-8 d leaves an error ~1e-16 d; <= 50 steps).
-    Three powers per call in the usual case (one for the start, one per Newton step but the
-    last): ``h0^(n-1) = (d/K k_r) / h0`` from the start itself, and after the last step
-    ``h^(n-1)`` is updated to first order in ``step/h`` (<= ~1e-7, so the neglected term
-    is ~1e-15 relative). The power law is most of the cost of a step of paper 1's model.
+    Solved for the contact approach ``h = d_h``, the root of ``f(h) = h + a h^n - d``
+    (``a = K/k_r``), by fourth-order steps: with ``s = h^(n-1)``, ``q = a s`` and the
+    relative step ``z`` (``h -> h (1 + z)``), ``f`` is expanded to third order in ``z``,
+    ``(1 + z) + q (1 + n z + C(n,2) z^2 + C(n,3) z^3) = d/h``, and inverted by series
+    reversion, ``z = u - A u^2 + (2 A^2 - B) u^3`` with ``u = (d/h - 1 - q)/(1 + n q)``,
+    ``A = q C(n,2)/(1 + n q)``, ``B = q C(n,3)/(1 + n q)`` (error O(z^4)). All derivatives
+    of ``h^n`` come from the one power ``s``, so a step costs one ``pow`` and one
+    division. Start: ``h0 = min(d, (k_r d / K)^{1/n})``, the smaller of two upper bounds
+    of the root, with ``s0 = (d/a)/h0`` free when the second is the smaller (a first
+    step without any new power). Stop after a step ``|z| <= 1e-4`` (the error left is
+    O(z^4) ~ 1e-16 relative); ``s`` is then carried through that step by its binomial
+    series to third order in ``z`` (error ~C(n-1,4) z^4 < 1e-17) instead of a new power.
+    Paper 1's element (n = 1/0.9, rib-dominated) needs two powers per call in all but
+    the smallest forces (the former Newton iteration: three to four); accuracy against a
+    50-digit root: <= ~1e-15 relative in force, tangent and energy
+    (``tests/test_elements.py::test_hertz_series_force_to_round_off_against_50_digit_root``).
     """
     if deflection <= 0.0:
         return 0.0, 0.0, 0.0
-    a = coefficient / rib_stiffness
-    # start from the smaller of two upper bounds of h: h <= d and K h^n <= k_r d
-    h = (deflection / a) ** (1.0 / exponent)
-    if h > deflection:
-        h = deflection
-        hn1 = h ** (exponent - 1.0)
+    h, s = series_contact_approach(deflection, coefficient, rib_stiffness, exponent)
+    return _series_outputs(h, s, coefficient / rib_stiffness, rib_stiffness, exponent)
+
+
+@njit(cache=True)
+def series_contact_approach(deflection, coefficient, rib_stiffness, exponent=1.5):
+    """Contact approach ``h = d_h`` [m] and ``h^(n-1)`` of a power-law contact in series
+    with a rib, at the total deflection ``d = h + K h^n / k_r`` (``d > 0``); the root solve
+    of :func:`hertz_series_force` (see its Notes).
+
+    Parameters
+    ----------
+    deflection : float
+        Total deflection ``d`` [m] (> 0).
+    coefficient, rib_stiffness, exponent : float
+        ``K`` [N/m^n], ``k_r`` [N/m], ``n``.
+
+    Returns
+    -------
+    h : float
+        Contact approach [m].
+    s : float
+        ``h^(n-1)`` [m^(n-1)].
+    """
+    n = exponent
+    k = rib_stiffness
+    a = coefficient / k
+    p = n - 1.0
+    b2 = 0.5 * n * p                     # C(n, 2)
+    b3 = b2 * (n - 2.0) / 3.0            # C(n, 3)
+    c2 = 0.5 * p * (p - 1.0)             # C(n-1, 2)
+    c3 = c2 * (p - 2.0) / 3.0            # C(n-1, 3)
+    h = (deflection / a) ** (1.0 / n)
+    if h < deflection:
+        s = deflection / (a * h)         # h^(n-1) = h^n / h with a h^n = d: no second power
     else:
-        hn1 = (deflection / a) / h       # h^(n-1) = h^n / h, h^n = d / a: no second power
+        h = deflection
+        s = h ** p
     for _ in range(50):
-        f = h + a * hn1 * h - deflection
-        step = f / (1.0 + exponent * a * hn1)
-        h_old = h
-        h -= step
-        if abs(step) <= 1e-8 * deflection:  # quadratic convergence: the error left is ~1e-16 d
-            # last step |step/h| <= ~1e-7: h^(n-1) to first order, exact to ~1e-15 relative
-            hn1 = hn1 * (1.0 - (exponent - 1.0) * step / h_old)
+        q = a * s
+        inv = 1.0 / (h * (1.0 + n * q))
+        u = (deflection - h * (1.0 + q)) * inv
+        qh = q * h * inv                 # q / (1 + n q)
+        z = u * (1.0 - b2 * qh * u + (2.0 * b2 * b2 * qh * qh - b3 * qh) * u * u)
+        h = h + h * z
+        if abs(z) <= 1e-4:
+            s = s * (1.0 + z * (p + z * (c2 + z * c3)))
             break
-        hn1 = h ** (exponent - 1.0)
-    force = coefficient * hn1 * h
-    kh = exponent * coefficient * hn1
-    tangent = 1.0 / (1.0 / kh + 1.0 / rib_stiffness) if kh > 0.0 else 0.0
-    energy = force * h / (exponent + 1.0) + 0.5 * force * force / rib_stiffness
+        s = h ** p
+    return h, s
+
+
+@njit(cache=True, inline="always")
+def _series_outputs(h, s, a, k, n):
+    """(force, tangent, energy) of the series contact from its approach ``h`` and
+    ``s = h^(n-1)`` (``a = K/k_r``, ``k = k_r``)."""
+    q = a * s
+    force = k * q * h                    # K h^n
+    tangent = n * k * q / (1.0 + n * q)  # 1/(1/k_h + 1/k_r), k_h = n K h^(n-1) = n k q
+    energy = force * (h / (n + 1.0) + 0.5 * force / k)
     return force, tangent, energy
+
+
+def series_root_nodes(coefficient, rib_stiffness, exponent=1.5, d_min_m=1e-13, d_max_m=1e-2):
+    """Exact roots ``(h_j, h_j^(n-1))`` of the series contact at tabulated total deflections.
+
+    The start table of :func:`hertz_series_force_near`, built once per element (at load
+    time): from the nearest node a call needs no power at all.
+
+    Parameters
+    ----------
+    coefficient, rib_stiffness, exponent : float
+        ``K`` [N/m^n], ``k_r`` [N/m], ``n``.
+    d_min_m, d_max_m : float
+        Range of total deflection covered [m] (whole binades around it); outside it
+        :func:`hertz_series_force_tabulated` solves from scratch.
+
+    Returns
+    -------
+    deflection_m, approach_m, approach_pow : numpy.ndarray
+        ``d_j`` [m] (layout: :data:`NODES_PER_OCTAVE`), ``h_j`` [m] and ``h_j^(n-1)``.
+    """
+    n_oct = NODES_PER_OCTAVE
+    e0 = math.frexp(float(d_min_m))[1]
+    e1 = math.frexp(float(d_max_m))[1]
+    j = np.arange((e1 - e0 + 1) * n_oct)
+    d = (0.5 + (j % n_oct) / (2.0 * n_oct)) * np.ldexp(1.0, e0 + j // n_oct)
+    h = np.array([series_contact_approach(float(x), float(coefficient), float(rib_stiffness),
+                                          float(exponent))[0] for x in d])
+    return d, h, h ** (float(exponent) - 1.0)
+
+
+@njit(cache=True)
+def series_node_index(deflection, first_node_m, n_nodes):
+    """Index of the node of a :func:`series_root_nodes` table nearest to ``deflection``
+    [m] (``first_node_m`` its first node), -1 outside the table."""
+    m, e = math.frexp(deflection)
+    e0 = math.frexp(first_node_m)[1]
+    j = (e - e0) * NODES_PER_OCTAVE + int((m - 0.5) * (2.0 * NODES_PER_OCTAVE) + 0.5)
+    return j if 0 <= j < n_nodes else -1
+
+
+@njit(cache=True)
+def hertz_series_force_near(deflection, coefficient, rib_stiffness, exponent, h0, s0):
+    """:func:`hertz_series_force` from a nearby exact root, without any power.
+
+    Parameters
+    ----------
+    deflection : float
+        Total deflection ``d`` [m] (> 0).
+    coefficient, rib_stiffness, exponent : float
+        ``K`` [N/m^n], ``k_r`` [N/m], ``n``.
+    h0, s0 : float
+        An exact pair ``h0`` [m], ``s0 = h0^(n-1)`` close to the root (within ~2 %), e.g.
+        the nearest node of :func:`series_root_nodes`.
+
+    Returns
+    -------
+    force, tangent, energy : float
+        As :func:`hertz_series_force` (the same values to round-off).
+
+    Notes
+    -----
+    One fourth-order step from ``h0`` (the series reversion of
+    :func:`hertz_series_force`, Notes; relative step ``z``, error ~z^4, 4e-9 at the 0.8 %
+    of the nearest node); ``h^(n-1)`` carried to the new point by its binomial series to
+    degree 8 (truncation ~C(n-1, 9) z^9 < 1e-17 for |z| <= 2 %); then a third-order step
+    (error ~(4e-9)^3) with ``s`` carried to second order. No ``pow``: about half the cost
+    of the solve from scratch. A start more than 2 % away falls back to
+    :func:`hertz_series_force`.
+    """
+    if deflection <= 0.0:
+        return 0.0, 0.0, 0.0
+    n = exponent
+    k = rib_stiffness
+    a = coefficient / k
+    p = n - 1.0
+    b2 = 0.5 * n * p
+    b3 = b2 * (n - 2.0) / 3.0
+    h = h0
+    s = s0
+    q = a * s
+    inv = 1.0 / (h * (1.0 + n * q))
+    u = (deflection - h * (1.0 + q)) * inv
+    qh = q * h * inv
+    z = u * (1.0 - b2 * qh * u + (2.0 * b2 * b2 * qh * qh - b3 * qh) * u * u)
+    if not (h0 > 0.0 and abs(z) <= 0.02):
+        return hertz_series_force(deflection, coefficient, rib_stiffness, exponent)
+    h = h + h * z
+    c1 = p                               # C(n-1, j), j = 1 ... 8
+    c2 = c1 * (p - 1.0) / 2.0
+    c3 = c2 * (p - 2.0) / 3.0
+    c4 = c3 * (p - 3.0) / 4.0
+    c5 = c4 * (p - 4.0) / 5.0
+    c6 = c5 * (p - 5.0) / 6.0
+    c7 = c6 * (p - 6.0) / 7.0
+    c8 = c7 * (p - 7.0) / 8.0
+    s = s * (1.0 + z * (c1 + z * (c2 + z * (c3 + z * (c4 + z * (c5 + z * (c6 + z * (
+        c7 + z * c8))))))))
+    q = a * s
+    inv = 1.0 / (h * (1.0 + n * q))
+    u = (deflection - h * (1.0 + q)) * inv
+    z = u * (1.0 - b2 * q * h * inv * u)
+    h = h + h * z
+    s = s * (1.0 + z * (c1 + z * c2))
+    return _series_outputs(h, s, a, k, n)
+
+
+@njit(cache=True)
+def hertz_series_force_tabulated(deflection, coefficient, rib_stiffness, exponent,
+                                 node_deflection, node_approach, node_pow):
+    """:func:`hertz_series_force` started from the nearest node of a
+    :func:`series_root_nodes` table (from scratch outside it).
+
+    Parameters
+    ----------
+    deflection, coefficient, rib_stiffness, exponent : float
+        As :func:`hertz_series_force`.
+    node_deflection, node_approach, node_pow : numpy.ndarray
+        The table of :func:`series_root_nodes` for these ``K``, ``k_r``, ``n``.
+
+    Returns
+    -------
+    force, tangent, energy : float
+    """
+    if deflection <= 0.0:
+        return 0.0, 0.0, 0.0
+    j = series_node_index(deflection, node_deflection[0], node_deflection.size)
+    if j < 0:
+        return hertz_series_force(deflection, coefficient, rib_stiffness, exponent)
+    return hertz_series_force_near(deflection, coefficient, rib_stiffness, exponent,
+                                   node_approach[j], node_pow[j])
 
 
 def hertz_point_coefficient(force_n, deflection_m, exponent=1.5):
