@@ -14,19 +14,19 @@ here. Dalpiaz & Maggiore (1992):
 - member-to-case FRF and recovery (Figs 10-13): :mod:`._dalpiaz1992_recovery`.
 
 Rivola, Carlini & Dalpiaz (c. 2002): parameter files, the reconstructed desmodromic cam
-pair and the position-dependent rocker stiffness: :mod:`._rivola2002_params`.
+pair and the position-dependent rocker stiffness: the package :mod:`.rivola2002`.
 """
 
 from machdyn.studies import (_dalpiaz1992_bench, _dalpiaz1992_case_monitoring,
                              _dalpiaz1992_recovery, _dalpiaz1992_response,
-                             _dalpiaz1992_table1, _rivola2002_params)
+                             _dalpiaz1992_table1, rivola2002)
 from machdyn.studies._dalpiaz1992_bench import *  # noqa: F401,F403
 from machdyn.studies._dalpiaz1992_case_monitoring import *  # noqa: F401,F403
 from machdyn.studies._dalpiaz1992_recovery import *  # noqa: F401,F403
 from machdyn.studies._dalpiaz1992_response import *  # noqa: F401,F403
 from machdyn.studies._dalpiaz1992_table1 import *  # noqa: F401,F403
-from machdyn.studies._rivola2002_params import *  # noqa: F401,F403
+from machdyn.studies.rivola2002 import *  # noqa: F401,F403
 
 __all__ = [*_dalpiaz1992_bench.__all__, *_dalpiaz1992_case_monitoring.__all__,
            *_dalpiaz1992_table1.__all__, *_dalpiaz1992_response.__all__,
-           *_dalpiaz1992_recovery.__all__, *_rivola2002_params.__all__]
+           *_dalpiaz1992_recovery.__all__, *rivola2002.__all__]

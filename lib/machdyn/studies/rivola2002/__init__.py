@@ -1,0 +1,20 @@
+"""machdyn.studies.rivola2002 — Rivola, Carlini & Dalpiaz (c. 2002), the desmodromic valve train.
+
+Paper-specific code only (no element physics; the model itself is the file
+``params/models/rivola2002_12dof.yaml`` on the shared element library):
+
+- :mod:`._params`: loaders of the three paper tables, the reconstructed cam pair
+  (:func:`rivola2002_cam_pair`) and the position-dependent rocker stiffness
+  (:class:`RockerStiffness`);
+- :mod:`._model`: the values the paper describes but does not print (transmission ratios
+  of the camshaft bending, Hertz and squeeze-film geometry, belt spans, spring pre-load,
+  damping assignment): :func:`derive_12dof`, the ``derive:`` hook of the model file.
+
+Every name is re-exported by :mod:`machdyn.studies` too.
+"""
+
+from machdyn.studies.rivola2002 import _model, _params
+from machdyn.studies.rivola2002._model import *  # noqa: F401,F403
+from machdyn.studies.rivola2002._params import *  # noqa: F401,F403
+
+__all__ = [*_params.__all__, *_model.__all__]
