@@ -18,7 +18,9 @@ from machdyn.errors import MachdynInputError
 from machdyn.models.laws import FunctionLaw
 from machdyn.studies.rivola2002._params import rivola2002_cam_pair
 
-__all__ = ["rivola2002_cam_input", "rivola2002_valvetrain_at_speed", "CAM_INPUTS"]
+__all__ = ["rivola2002_cam_input", "rivola2002_valvetrain_at_speed", "CAM_INPUTS",
+           "RIVOLA2002_12DOF_FILE", "with_second_mechanism", "rivola2002_12dof_at_speed",
+           "rivola2002_12dof", "VALVE_TRAIN_DOFS", "VALVE_TRAIN_COUPLINGS", "VALVE_TRAIN_ELEMENTS"]
 
 #: input id -> cam side of the valve-train model file
 CAM_INPUTS = {"cam_positive": "positive", "cam_negative": "negative"}
@@ -96,3 +98,147 @@ def rivola2002_valvetrain_at_speed(model, speed_rpm: float, *, start_deg: float 
             args["start_deg"] = float(start_deg)
         model = model.with_input(iid, FunctionLaw(law.target, args))
     return model
+
+
+# ---------------------------------------------------------------------- the 12-dof model
+
+#: file of the 12-dof model
+RIVOLA2002_12DOF_FILE = "params/models/rivola2002_12dof.yaml"
+#: the valve-train part of the 12-dof model (copied for the second mechanism)
+VALVE_TRAIN_DOFS = ("x4", "x6", "x1", "x5")
+VALVE_TRAIN_COUPLINGS = ("cam_positive", "cam_negative", "x4_shifted", "x1_shifted",
+                         "x6_shifted", "x5_seat")
+VALVE_TRAIN_ELEMENTS = ("joint4", "joint4p", "joint6p", "joint6", "stem", "seat",
+                        "return_spring")
+#: rotational dofs on the intermediate-shaft axis (speed = camshaft speed / tau2)
+_INTERMEDIATE = ("phi1", "phi2", "phi3")
+_CAMSHAFT = ("theta1", "theta2", "theta3")
+
+
+def _renamed(cid: str, suffix: str, names) -> str:
+    return f"{cid}{suffix}" if cid in names else cid
+
+
+def with_second_mechanism(model, suffix: str = "_b"):
+    """The model with the camshaft's second valve as an exact copy of the first.
+
+    The paper's simplification (Sect. 3.1): the other cam mechanism of the camshaft is
+    identical, moves in phase and 'applies the same forces and torques to the camshaft'.
+    The copy has its own rockers, adjuster and head (ids + ``suffix``) on the same cam
+    discs and the same camshaft bending dofs, so the cam-disc torques and the bending
+    forces are doubled with the energy balance intact (the copy's energy is counted). It
+    stands in for a coupling whose reaction acts twice, which the core does not have.
+
+    Parameters
+    ----------
+    model : machdyn.models.Model
+        The 12-dof model (:data:`RIVOLA2002_12DOF_FILE`).
+    suffix : str
+        Appended to the copied ids.
+    """
+    import dataclasses
+
+    from machdyn.models.model import PositionTable
+    names = set(VALVE_TRAIN_DOFS) | set(VALVE_TRAIN_COUPLINGS)
+    have = {d.id for d in model.dofs} | {c.id for c in model.couplings}
+    missing = sorted(names - have)
+    if missing:
+        raise MachdynInputError(f"model '{model.name}' lacks the valve-train ids {missing}",
+                                file=model.source, field="dofs",
+                                fix=f"use {RIVOLA2002_12DOF_FILE}")
+    dofs = [dataclasses.replace(d, id=d.id + suffix) for d in model.dofs
+            if d.id in VALVE_TRAIN_DOFS]
+    couplings = []
+    for c in model.couplings:
+        if c.id not in VALVE_TRAIN_COUPLINGS:
+            continue
+        changes = {"id": c.id + suffix, "master": _renamed(c.master, suffix, names)}
+        if getattr(c, "extra_terms", None):
+            changes["extra_terms"] = tuple(
+                dataclasses.replace(t, master=_renamed(t.master, suffix, names))
+                for t in c.extra_terms)
+        couplings.append(dataclasses.replace(c, **changes))
+    elements = []
+    for e in model.elements:
+        if e.id not in VALVE_TRAIN_ELEMENTS:
+            continue
+        params = {}
+        for k, v in e.params.items():
+            if isinstance(v, PositionTable):
+                v = dataclasses.replace(v, over=_renamed(v.over, suffix, names))
+            params[k] = v
+        elements.append(dataclasses.replace(e, id=e.id + suffix,
+                                            a=_renamed(e.a, suffix, names),
+                                            b=_renamed(e.b, suffix, names),
+                                            params=type(e.params)(params)
+                                            if not isinstance(e.params, dict) else params))
+    new = dataclasses.replace(model, name=model.name + "+second_mechanism",
+                              dofs=model.dofs + tuple(dofs),
+                              couplings=model.couplings + tuple(couplings),
+                              elements=model.elements + tuple(elements))
+    new.validate()
+    return new
+
+
+def rivola2002_12dof_at_speed(model, speed_rpm: float):
+    """The 12-dof model with the motor at the speed that turns the camshaft at ``speed_rpm``.
+
+    The motor pulley phi0 (reduced to the intermediate shaft) turns at ``speed_rpm / tau2``
+    (tau2 = 1/2, Table 1); every rotational dof starts at its nominal speed (the
+    intermediate shaft at ``speed_rpm / tau2``, the camshaft at ``speed_rpm``), so a run
+    starts near the periodic steady state.
+
+    Parameters
+    ----------
+    model : machdyn.models.Model
+        The 12-dof model (with or without the second mechanism).
+    speed_rpm : float
+        Mean camshaft speed [rev/min] (> 0).
+    """
+    import dataclasses
+
+    from machdyn.models.laws import ConstantSpeedLaw
+    from machdyn.studies.rivola2002._params import load_rivola2002_table1
+    if not speed_rpm > 0:
+        raise MachdynInputError(f"speed_rpm must be > 0, got {speed_rpm}", field="speed_rpm",
+                                fix="give the camshaft speed in rev/min, e.g. 6500")
+    tau2 = float(load_rivola2002_table1()["tau2"])
+    w_cam = float(speed_rpm) * 2.0 * np.pi / 60.0
+    w_int = w_cam / tau2
+    phi0 = next((i for i in model.inputs if i.id == "phi0"), None)
+    if phi0 is None:
+        raise MachdynInputError(f"model '{model.name}' has no motor input 'phi0'",
+                                file=model.source, field="inputs",
+                                fix=f"use {RIVOLA2002_12DOF_FILE}")
+    law = phi0.law
+    start = float(getattr(law, "start_angle_rad", 0.0))
+    model = model.with_input("phi0", dataclasses.replace(law, speed_rad_s=w_int,
+                                                         start_angle_rad=start)
+                             if isinstance(law, ConstantSpeedLaw) else
+                             ConstantSpeedLaw(w_int, start))
+    for did in _INTERMEDIATE:
+        model = model.with_params(did, velocity=w_int)
+    for did in _CAMSHAFT:
+        model = model.with_params(did, velocity=w_cam)
+    return model
+
+
+def rivola2002_12dof(speed_rpm: float = 6500.0, *, second_mechanism: bool = True,
+                     path: str = RIVOLA2002_12DOF_FILE):
+    """Load the 12-dof model at a camshaft speed, with the second valve by default.
+
+    Parameters
+    ----------
+    speed_rpm : float
+        Mean camshaft speed [rev/min].
+    second_mechanism : bool
+        Add the camshaft's second valve (:func:`with_second_mechanism`, the paper's model).
+    path : str
+        Model file (repo-relative).
+    """
+    from machdyn.models import load_model
+    from machdyn.paths import resolve
+    model = load_model(resolve(path))
+    if second_mechanism:
+        model = with_second_mechanism(model)
+    return rivola2002_12dof_at_speed(model, speed_rpm)
