@@ -9,9 +9,10 @@ Run: ``.venv/bin/python benchmarks/bench_rivola2002.py`` (``--smoke``: tiny wind
    acceleration, the model with the second valve (16 dofs: the paper's 12 + the copy),
    median of 7 runs after a warm-up (the kernel compiled and cached);
 2. equal accuracy on a window through the positive backlash take-up (118-132 deg): the
-   reference is solve_ivp (Radau, rtol 1e-10); the FD kernel at its automatic step and
-   solve_ivp (LSODA) at rtol 1e-6 are both compared with it on the head velocity (max
-   error / max |v|), wall times and their ratio printed.
+   reference is solve_ivp (Radau, rtol 1e-10); the FD kernel at its automatic step is
+   compared with it on the head velocity (max error / max |v|); solve_ivp (LSODA) is
+   loosened (rtol 1e-3 ... 1e-7) to the loosest tolerance that is at least as accurate, and
+   the ratio of the wall times is printed.
 """
 from __future__ import annotations
 
@@ -43,13 +44,17 @@ def main(argv=None, out=print):
     model = rivola2002_12dof(rpm)
     rows = []
     t_rev = period * (0.05 if args.smoke else 1.0)
-    simulate(model, t_rev, output_rate_hz=100000).coordinate("x5", "acceleration")   # warm-up
+    for kernel in ("generic", "auto"):
+        simulate(model, t_rev, output_rate_hz=100000,
+                 kernel=kernel).coordinate("x5", "acceleration")       # warm-up
 
-    def one_rev():
-        simulate(model, t_rev, output_rate_hz=100000).coordinate("x5", "acceleration")
-    t_e2e = _median_time(one_rev, 2 if args.smoke else 7)
-    rows.append(("simulate() one revolution at 6500 rpm [ms]", t_e2e * 1e3,
-                 "target < 10 ms" if not args.smoke else "smoke: 18 deg"))
+        def one_rev():
+            simulate(model, t_rev, output_rate_hz=100000,
+                     kernel=kernel).coordinate("x5", "acceleration")
+        t_e2e = _median_time(one_rev, 2 if args.smoke else 7)
+        used = simulate(model, 1e-4, kernel=kernel).info["kernel"]
+        rows.append((f"simulate() one revolution at 6500 rpm [ms], {used}", t_e2e * 1e3,
+                     "target < 10 ms" if not args.smoke else "smoke: 18 deg"))
 
     # equal accuracy on a short window from a settled state
     t0 = (1.0 + 118.0 / 360.0) * period if not args.smoke else 118.0 / 360.0 * period
@@ -63,16 +68,20 @@ def main(argv=None, out=print):
     tight = run(method="reference", reference_method="Radau", rtol=1e-10)
     t_fd = _median_time(lambda: run(), 3)
     fd = run()
-    t_ivp = _median_time(lambda: run(method="reference", rtol=1e-6), 1)
-    ivp = run(method="reference", rtol=1e-6)
     t = fd.time_s[10:-10]
 
     def err(res):
         a = np.interp(t, res.time_s, res.coordinate("x5", "velocity"))
         b = np.interp(t, tight.time_s, tight.coordinate("x5", "velocity"))
         return float(np.max(np.abs(a - b)) / max(np.max(np.abs(b)), 1e-30))
-    rows.append(("FD window 14 deg [ms], head-velocity error", t_fd * 1e3, f"{err(fd):.2e}"))
-    rows.append(("solve_ivp rtol 1e-6 window [ms], error", t_ivp * 1e3, f"{err(ivp):.2e}"))
+    e_fd = err(fd)
+    for rtol in (1e-3, 1e-4, 1e-5, 1e-6, 1e-7):
+        ivp = run(method="reference", rtol=rtol)
+        if err(ivp) <= e_fd:
+            break
+    t_ivp = _median_time(lambda: run(method="reference", rtol=rtol), 1)
+    rows.append(("FD window 14 deg [ms], head-velocity error", t_fd * 1e3, f"{e_fd:.2e}"))
+    rows.append((f"solve_ivp rtol {rtol:g} window [ms], error", t_ivp * 1e3, f"{err(ivp):.2e}"))
     rows.append(("ratio solve_ivp / FD (same window)", t_ivp / t_fd, "ratio"))
     for name, val, note in rows:
         out(f"{name:<48s} {val:12.3f}  {note}")

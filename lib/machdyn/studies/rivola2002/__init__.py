@@ -10,14 +10,17 @@ Paper-specific code only (no element physics; the model itself is the file
   of the camshaft bending, Hertz and squeeze-film geometry, belt spans, spring pre-load,
   damping assignment): :func:`derive_12dof`, the ``derive:`` hook of the model files;
 - :mod:`._drive`: the camshaft drive (:func:`rivola2002_cam_input`, the rigid-camshaft
-  limit of ``params/models/rivola2002_valvetrain.yaml``).
+  limit of ``params/models/rivola2002_valvetrain.yaml``), the 12-dof model at a speed
+  (:func:`rivola2002_12dof`), the camshaft's second valve (:func:`with_second_mechanism`);
+- :mod:`._bench`: the virtual bench truth (:func:`rivola2002_truth_model`, SYNTHETIC).
 
 Every name is re-exported by :mod:`machdyn.studies` too.
 """
 
-from machdyn.studies.rivola2002 import _drive, _model, _params
+from machdyn.studies.rivola2002 import _bench, _drive, _model, _params
+from machdyn.studies.rivola2002._bench import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._drive import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._model import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._params import *  # noqa: F401,F403
 
-__all__ = [*_params.__all__, *_model.__all__, *_drive.__all__]
+__all__ = [*_params.__all__, *_model.__all__, *_drive.__all__, *_bench.__all__]

@@ -119,7 +119,8 @@ def _renamed(cid: str, suffix: str, names) -> str:
     return f"{cid}{suffix}" if cid in names else cid
 
 
-def with_second_mechanism(model, suffix: str = "_b"):
+def with_second_mechanism(model, suffix: str = "_b", *, dofs=VALVE_TRAIN_DOFS,
+                          couplings=VALVE_TRAIN_COUPLINGS, elements=VALVE_TRAIN_ELEMENTS):
     """The model with the camshaft's second valve as an exact copy of the first.
 
     The paper's simplification (Sect. 3.1): the other cam mechanism of the camshaft is
@@ -135,22 +136,27 @@ def with_second_mechanism(model, suffix: str = "_b"):
         The 12-dof model (:data:`RIVOLA2002_12DOF_FILE`).
     suffix : str
         Appended to the copied ids.
+    dofs, couplings, elements : sequence of str
+        Ids of the valve train to copy (default: the 12-dof file's; the bench truth adds its
+        stem nodes).
     """
     import dataclasses
 
     from machdyn.models.model import PositionTable
-    names = set(VALVE_TRAIN_DOFS) | set(VALVE_TRAIN_COUPLINGS)
+    names = set(dofs) | set(couplings)
     have = {d.id for d in model.dofs} | {c.id for c in model.couplings}
     missing = sorted(names - have)
     if missing:
         raise MachdynInputError(f"model '{model.name}' lacks the valve-train ids {missing}",
                                 file=model.source, field="dofs",
                                 fix=f"use {RIVOLA2002_12DOF_FILE}")
+    element_ids = set(elements)
+    coupling_ids = set(couplings)
     dofs = [dataclasses.replace(d, id=d.id + suffix) for d in model.dofs
-            if d.id in VALVE_TRAIN_DOFS]
+            if d.id in names]
     couplings = []
     for c in model.couplings:
-        if c.id not in VALVE_TRAIN_COUPLINGS:
+        if c.id not in coupling_ids:
             continue
         changes = {"id": c.id + suffix, "master": _renamed(c.master, suffix, names)}
         if getattr(c, "extra_terms", None):
@@ -158,9 +164,14 @@ def with_second_mechanism(model, suffix: str = "_b"):
                 dataclasses.replace(t, master=_renamed(t.master, suffix, names))
                 for t in c.extra_terms)
         couplings.append(dataclasses.replace(c, **changes))
+    missing = sorted(element_ids - {e.id for e in model.elements})
+    if missing:
+        raise MachdynInputError(f"model '{model.name}' lacks the elements {missing}",
+                                file=model.source, field="elements",
+                                fix="name existing valve-train elements")
     elements = []
     for e in model.elements:
-        if e.id not in VALVE_TRAIN_ELEMENTS:
+        if e.id not in element_ids:
             continue
         params = {}
         for k, v in e.params.items():
