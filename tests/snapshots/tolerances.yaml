@@ -32,3 +32,7 @@ diagnose_real_data: {rel: 0.05, abs: 1.0e-6}
 diagnose_concealed_suite: {rel: 0.05, abs: 1.0e-6}
 # one-call bearing diagnosis of the CWRU recordings (FFT, kurtogram, medians): round-off only
 machdyn_cwru_benchmark: {rel: 1.0e-6, abs: 1.0e-6}
+
+# paper 2 (Rivola et al.): 12-dof model vs virtual bench, impact dynamics amplify round-off
+# like paper 1's mechanism; ratios of phase peaks of the normalised valve acceleration
+rivola2002_fig04_06_acceleration: {rel: 0.02, abs: 1.0e-6}

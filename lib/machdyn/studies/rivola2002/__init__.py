@@ -12,15 +12,19 @@ Paper-specific code only (no element physics; the model itself is the file
 - :mod:`._drive`: the camshaft drive (:func:`rivola2002_cam_input`, the rigid-camshaft
   limit of ``params/models/rivola2002_valvetrain.yaml``), the 12-dof model at a speed
   (:func:`rivola2002_12dof`), the camshaft's second valve (:func:`with_second_mechanism`);
-- :mod:`._bench`: the virtual bench truth (:func:`rivola2002_truth_model`, SYNTHETIC).
+- :mod:`._bench`: the virtual bench truth (:func:`rivola2002_truth_model`, SYNTHETIC);
+- :mod:`._acceleration`: Figs. 4-6, model vs bench valve acceleration
+  (:func:`valve_acceleration_comparison`).
 
 Every name is re-exported by :mod:`machdyn.studies` too.
 """
 
-from machdyn.studies.rivola2002 import _bench, _drive, _model, _params
+from machdyn.studies.rivola2002 import _acceleration, _bench, _drive, _model, _params
+from machdyn.studies.rivola2002._acceleration import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._bench import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._drive import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._model import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._params import *  # noqa: F401,F403
 
-__all__ = [*_params.__all__, *_model.__all__, *_drive.__all__, *_bench.__all__]
+__all__ = [*_params.__all__, *_model.__all__, *_drive.__all__, *_bench.__all__,
+           *_acceleration.__all__]
