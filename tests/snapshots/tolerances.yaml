@@ -36,3 +36,5 @@ machdyn_cwru_benchmark: {rel: 1.0e-6, abs: 1.0e-6}
 # paper 2 (Rivola et al.): 12-dof model vs virtual bench, impact dynamics amplify round-off
 # like paper 1's mechanism; ratios of phase peaks of the normalised valve acceleration
 rivola2002_fig04_06_acceleration: {rel: 0.02, abs: 1.0e-6}
+# Fig. 11: driveline speeds of the 12-dof model (smooth, but the valve impacts feed the torque)
+rivola2002_fig11_pulley_speed: {rel: 0.02, abs: 1.0e-6}
