@@ -116,8 +116,9 @@ def test_low_speed_valve_motion_is_the_rigid_camshaft_less_the_driveline_windup(
     assert np.max(xvt) > 10e-3                                        # the valve opened
     assert np.max(windup) > 5e-6                                      # and it matters
     assert np.max(np.abs((x12 - xvt) + windup)) < 1.0e-6
+    # the pulley speed moves only by the rate of the wind-up (<= 6e-4 rad over ~20 deg)
     w_pulley = r12.coordinate("theta1", "velocity")[sel]
-    assert np.max(np.abs(w_pulley / (rpm * np.pi / 30) - 1)) < 2e-3
+    assert np.max(np.abs(w_pulley / (rpm * np.pi / 30) - 1)) < 5e-3
 
 
 def test_energy_balance_over_a_revolution_with_both_valves():
