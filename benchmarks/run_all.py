@@ -10,6 +10,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import bench_integrators  # noqa: E402
+import bench_rivola2002  # noqa: E402
 import diagnose_runtime  # noqa: E402
 
 
@@ -19,6 +20,9 @@ def main(argv=None):
     print("== bench_integrators: specialised / generic / hand-written kernels, simulate(), "
           "solve_ivp, compile ==")
     bench_integrators.main(smoke)
+    print("== bench_rivola2002: paper 2's 12-dof model, one revolution at 6500 rpm, ratio to "
+          "solve_ivp ==")
+    bench_rivola2002.main(smoke)
     print("== diagnose_runtime: paper-1 diagnosis, today vs now, warm vs cold start, "
           "jobs 1 vs 2 ==")
     diagnose_runtime.main(smoke or ["--quick", "--specialised"])

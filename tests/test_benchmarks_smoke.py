@@ -25,7 +25,7 @@ def _bench_on_path(monkeypatch):
 def test_every_benchmark_script_is_covered():
     scripts = {p.stem for p in BENCH.glob("*.py")}
     covered = {"bench_integrators", "diagnose_runtime", "diagnose_suite", "run_all",
-               "handwritten_dalpiaz1992"}
+               "handwritten_dalpiaz1992", "bench_rivola2002"}
     assert scripts <= covered, f"add a smoke test for {sorted(scripts - covered)}"
 
 
@@ -73,6 +73,18 @@ def test_run_all_smoke(monkeypatch):
                         lambda argv=None, **k: called.append(("integrators", argv)))
     monkeypatch.setattr(sys.modules["diagnose_runtime"], "main",
                         lambda argv=None: called.append(("diagnose", argv)))
+    monkeypatch.setattr(sys.modules["bench_rivola2002"], "main",
+                        lambda argv=None, **k: called.append(("rivola2002", argv)))
     mod.main(["--smoke"])
-    assert [c[0] for c in called] == ["integrators", "diagnose"]
+    assert [c[0] for c in called] == ["integrators", "rivola2002", "diagnose"]
     assert all("--smoke" in c[1] for c in called)
+
+
+def test_bench_rivola2002_smoke():
+    mod = importlib.import_module("bench_rivola2002")
+    lines = []
+    rows = mod.main(["--smoke"], out=lines.append)
+    names = [r[0] for r in rows]
+    assert any(n.startswith("simulate() one revolution") for n in names)
+    assert any(n.startswith("ratio solve_ivp / FD") for n in names)
+    assert all(r[1] > 0 for r in rows)
