@@ -16,12 +16,15 @@ Paper-specific code only (no element physics; the model itself is the file
 - :mod:`._acceleration`: Figs. 4-6, model vs bench valve acceleration
   (:func:`valve_acceleration_comparison`);
 - :mod:`._driveline`: Fig. 11, camshaft-pulley speed and the stiffer-belt what-if
-  (:func:`pulley_speed_cycle`).
+  (:func:`pulley_speed_cycle`);
+- :mod:`._closure`: Figs. 7 and 13, seat impact, bounces, final closure (:func:`closure_events`).
 
 Every name is re-exported by :mod:`machdyn.studies` too.
 """
 
-from machdyn.studies.rivola2002 import _acceleration, _bench, _drive, _driveline, _model, _params
+from machdyn.studies.rivola2002 import (_acceleration, _bench, _closure, _drive, _driveline,
+                                        _model, _params)
+from machdyn.studies.rivola2002._closure import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._driveline import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._acceleration import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._bench import *  # noqa: F401,F403
@@ -30,4 +33,4 @@ from machdyn.studies.rivola2002._model import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._params import *  # noqa: F401,F403
 
 __all__ = [*_params.__all__, *_model.__all__, *_drive.__all__, *_bench.__all__,
-           *_acceleration.__all__, *_driveline.__all__]
+           *_acceleration.__all__, *_driveline.__all__, *_closure.__all__]
