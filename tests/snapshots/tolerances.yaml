@@ -38,3 +38,6 @@ machdyn_cwru_benchmark: {rel: 1.0e-6, abs: 1.0e-6}
 rivola2002_fig04_06_acceleration: {rel: 0.02, abs: 1.0e-6}
 # Fig. 11: driveline speeds of the 12-dof model (smooth, but the valve impacts feed the torque)
 rivola2002_fig11_pulley_speed: {rel: 0.02, abs: 1.0e-6}
+# Figs. 7, 13: closure angles and bounce heights of the 12-dof model and its bench (impacts)
+rivola2002_fig07_closure: {rel: 0.02, abs: 1.0e-6}
+rivola2002_fig13_broken_spring: {rel: 0.02, abs: 1.0e-6}
