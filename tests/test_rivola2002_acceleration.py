@@ -31,3 +31,35 @@ def test_phase_peaks_take_the_phase_sign():
         phase_peaks(a, y, {"bad": (0, 180, 0)})
     with pytest.raises(MachdynInputError):
         phase_peaks(a, y, {"empty": (400, 500, 1)})
+
+
+class _FakeRun:
+    """A run-like record: the head lifts, lands at 260 deg, bounces twice, stays closed."""
+
+    def __init__(self, period):
+        self.time_s = np.arange(0.0, 2.0 * period, period / 3600.0)
+        ang = (self.time_s / period * 360.0) % 360.0
+        x = np.where((ang > 120) & (ang < 260), 1e-3 * np.sin(np.pi * (ang - 120) / 140), 0.0)
+        for lo, hi, h in ((270, 280, 2e-4), (290, 294, 5e-5)):
+            sel = (ang > lo) & (ang < hi)
+            x[sel] = h * np.sin(np.pi * (ang[sel] - lo) / (hi - lo))
+        self._x = x
+        self._closed = np.where((ang >= 260) | (ang <= 120), 1.0, 0.0) * (x <= 0)
+
+    def state(self, _):
+        return self._closed
+
+    def coordinate(self, _):
+        return self._x
+
+
+def test_closure_events_on_a_known_record():
+    from machdyn.studies import closure_events
+    period = 0.01
+    ev = closure_events(_FakeRun(period), period, revolution=0)
+    assert ev.first_impact_deg == pytest.approx(260.0, abs=0.2)
+    assert len(ev.bounces) == 2
+    assert ev.bounces[0][0] == pytest.approx(270.0, abs=0.2)
+    assert ev.bounces[1][1] == pytest.approx(294.0, abs=0.2)
+    assert ev.final_closure_deg == pytest.approx(294.0, abs=0.3)
+    assert ev.max_separation_m == pytest.approx(2e-4, rel=1e-3)
