@@ -17,13 +17,16 @@ Paper-specific code only (no element physics; the model itself is the file
   (:func:`valve_acceleration_comparison`);
 - :mod:`._driveline`: Fig. 11, camshaft-pulley speed and the stiffer-belt what-if
   (:func:`pulley_speed_cycle`);
-- :mod:`._closure`: Figs. 7 and 13, seat impact, bounces, final closure (:func:`closure_events`).
+- :mod:`._closure`: Figs. 7 and 13, seat impact, bounces, final closure (:func:`closure_events`);
+- :mod:`._forces`: Figs. 10 and 12, the positive cam-rocker contact force, nominal and
+  increased backlashes (:func:`contact_force_cycle`).
 
 Every name is re-exported by :mod:`machdyn.studies` too.
 """
 
 from machdyn.studies.rivola2002 import (_acceleration, _bench, _closure, _drive, _driveline,
-                                        _model, _params)
+                                        _forces, _model, _params)
+from machdyn.studies.rivola2002._forces import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._closure import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._driveline import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._acceleration import *  # noqa: F401,F403
@@ -33,4 +36,5 @@ from machdyn.studies.rivola2002._model import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._params import *  # noqa: F401,F403
 
 __all__ = [*_params.__all__, *_model.__all__, *_drive.__all__, *_bench.__all__,
-           *_acceleration.__all__, *_driveline.__all__, *_closure.__all__]
+           *_acceleration.__all__, *_driveline.__all__, *_closure.__all__,
+           *_forces.__all__]
