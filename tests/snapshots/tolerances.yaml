@@ -32,3 +32,15 @@ diagnose_real_data: {rel: 0.05, abs: 1.0e-6}
 diagnose_concealed_suite: {rel: 0.05, abs: 1.0e-6}
 # one-call bearing diagnosis of the CWRU recordings (FFT, kurtogram, medians): round-off only
 machdyn_cwru_benchmark: {rel: 1.0e-6, abs: 1.0e-6}
+
+# paper 2 (Rivola et al.): 12-dof model vs virtual bench, impact dynamics amplify round-off
+# like paper 1's mechanism; ratios of phase peaks of the normalised valve acceleration
+rivola2002_fig04_06_acceleration: {rel: 0.02, abs: 1.0e-6}
+# Fig. 11: driveline speeds of the 12-dof model (smooth, but the valve impacts feed the torque)
+rivola2002_fig11_pulley_speed: {rel: 0.02, abs: 1.0e-6}
+# Figs. 7, 13: closure angles and bounce heights of the 12-dof model and its bench (impacts)
+rivola2002_fig07_closure: {rel: 0.02, abs: 1.0e-6}
+rivola2002_fig13_broken_spring: {rel: 0.02, abs: 1.0e-6}
+# Figs. 10, 12: contact-force shares and peak rises of the 12-dof model (impacts)
+rivola2002_fig10_contact_force: {rel: 0.02, abs: 1.0e-6}
+rivola2002_fig12_increased_backlash: {rel: 0.05, abs: 0.05}
