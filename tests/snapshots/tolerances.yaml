@@ -32,3 +32,5 @@ diagnose_real_data: {rel: 0.05, abs: 1.0e-6}
 diagnose_concealed_suite: {rel: 0.05, abs: 1.0e-6}
 # one-call bearing diagnosis of the CWRU recordings (FFT, kurtogram, medians): round-off only
 machdyn_cwru_benchmark: {rel: 1.0e-6, abs: 1.0e-6}
+# adams-gear Figs. 1, 9: synthetic line records through diagnose_gear (FFT, medians), round-off only
+adams_gear_fig01_09_normal_spectrum: {rel: 1.0e-6, abs: 1.0e-6}

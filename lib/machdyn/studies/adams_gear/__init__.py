@@ -1,0 +1,11 @@
+"""machdyn.studies.adams_gear — the spur-gear virtual-prototype paper (paper id ``adams-gear``).
+
+Paper-specific orchestration only (no element physics, no plotting):
+
+- Figs. 1 and 9, the gearbox normal spectrum on synthetic records, the Fig. 9 train
+  reconstructed from the listed peaks: :mod:`._normal_spectrum`.
+"""
+from machdyn.studies.adams_gear import _normal_spectrum
+from machdyn.studies.adams_gear._normal_spectrum import *  # noqa: F401,F403
+
+__all__ = [*_normal_spectrum.__all__]
