@@ -160,3 +160,18 @@ def test_averaged_amplitude_spectrum_keeps_line_amplitude():
     # 3.77 bins): +0.07 % in amplitude; 1 % leaves room for the average's 1/sqrt(31) spread
     assert spec.amplitude[160] == pytest.approx(a, rel=0.01)
     assert spec.n_averages == (n - 4096) // 2048 + 1
+
+
+def test_alias_frequency_against_sampled_tone():
+    """The alias rule against the FFT of the sampled tone itself (second method)."""
+    from machdyn.signal import alias_frequency_hz
+    fs = 2000.0                                   # the adams-gear paper's 0.5 ms output step
+    assert alias_frequency_hz(575.0, fs) == 575.0
+    assert list(alias_frequency_hz([1150.0, 1725.0, 2300.0], fs)) == [850.0, 275.0, 300.0]
+    n = 4000
+    t = np.arange(n) / fs
+    for f in (575.0, 1150.0, 1725.0, 2300.0, 3456.5):
+        spec = np.abs(np.fft.rfft(np.cos(2 * np.pi * f * t)))
+        assert np.fft.rfftfreq(n, 1 / fs)[np.argmax(spec)] == pytest.approx(alias_frequency_hz(f, fs), abs=fs / n)
+    with pytest.raises(MachdynInputError):
+        alias_frequency_hz(100.0, 0.0)

@@ -38,6 +38,7 @@ from machdyn.errors import MachdynInputError
 
 __all__ = [
     "AmplitudeSpectrum",
+    "alias_frequency_hz",
     "WelchPSD",
     "amplitude_spectrum",
     "averaged_amplitude_spectrum",
@@ -442,3 +443,39 @@ def band_power(freqs_hz, psd, f_lo_hz: float, f_hi_hz: float) -> float:
     """
     _, v, mask, df = _band_mask(freqs_hz, psd, f_lo_hz, f_hi_hz)
     return float(np.sum(v[mask]) * df)
+
+
+def alias_frequency_hz(frequency_hz, fs_hz: float):
+    """Frequency at which a tone appears after sampling at ``fs_hz`` without anti-alias filter.
+
+    A tone at ``f`` sampled at ``fs`` is indistinguishable from one at ``|f - n fs|`` for the
+    integer ``n`` nearest ``f / fs``: the alias folds ``f`` into ``[0, fs/2]``
+    (Oppenheim & Schafer, *Discrete-Time Signal Processing*, 3rd ed., Sect. 4.2).
+
+    Parameters
+    ----------
+    frequency_hz : float or array_like
+        Tone frequencies, Hz (>= 0).
+    fs_hz : float
+        Sample rate, Hz.
+
+    Returns
+    -------
+    float or ndarray
+        Apparent frequencies in ``[0, fs_hz / 2]``, Hz. With the adams-gear paper's 0.5 ms
+        output step (2000 Hz), 575, 1150, 1725 Hz appear at 575, 850, 275 Hz.
+
+    Raises
+    ------
+    MachdynInputError
+        ``fs_hz`` not positive, or a negative frequency.
+    """
+    fs = float(fs_hz)
+    if not (np.isfinite(fs) and fs > 0):
+        raise MachdynInputError(f"sample rate {fs_hz!r}", field="fs_hz", fix="give a positive rate in Hz")
+    f = np.asarray(frequency_hz, dtype=float)
+    if np.any(f < 0) or not np.all(np.isfinite(f)):
+        raise MachdynInputError("frequencies must be finite and >= 0", field="frequency_hz",
+                                fix="give tone frequencies in Hz")
+    out = np.abs(f - fs * np.round(f / fs))
+    return float(out) if out.ndim == 0 else out
