@@ -3,9 +3,11 @@
 Paper-specific orchestration only (no element physics, no plotting):
 
 - Figs. 1 and 9, the gearbox normal spectrum on synthetic records, the Fig. 9 train
-  reconstructed from the listed peaks: :mod:`._normal_spectrum`.
+  reconstructed from the listed peaks: :mod:`._normal_spectrum`;
+- the lumped gear-pair model's derived values and result statistics: :mod:`._pair_model`.
 """
-from machdyn.studies.adams_gear import _normal_spectrum
+from machdyn.studies.adams_gear import _normal_spectrum, _pair_model
 from machdyn.studies.adams_gear._normal_spectrum import *  # noqa: F401,F403
+from machdyn.studies.adams_gear._pair_model import *  # noqa: F401,F403
 
-__all__ = [*_normal_spectrum.__all__]
+__all__ = [*_normal_spectrum.__all__, *_pair_model.__all__]

@@ -1,0 +1,105 @@
+"""The adams-gear lumped spur-pair model: derived values and run helpers (no physics here).
+
+The model file is ``params/models/adams_gear_pair.yaml`` (design:
+``docs/reconstruction-adams-gear.md`` Sect. 8). The element physics (couplings, the ADAMS
+IMPACT contact, the speed ramp, bushings) lives in :mod:`machdyn.elements`; this module only
+derives the model's values from the paper's and the reconstructed tables and reads results.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from machdyn.elements.gear_mesh import iso6336_single_stiffness, mesh_stiffness_cycle_table
+from machdyn.elements.impact import impact_stiffness_si
+from machdyn.errors import MachdynInputError
+from machdyn.kinematics import SpurGearPair
+from machdyn.params import Tabulated
+
+__all__ = ["GEAR_PAIR_MODEL", "derive_gear_pair", "omega2_statistics"]
+
+GEAR_PAIR_MODEL = "params/models/adams_gear_pair.yaml"
+
+
+def derive_gear_pair(*tables) -> dict:
+    """All derived values of the gear-pair model, SI.
+
+    Usable as the model file's ``derive: machdyn.studies.adams_gear:derive_gear_pair`` with
+    ``adams_gear_geometry.yaml``, ``adams_gear_table1.yaml`` and ``adams_gear_model.yaml``.
+
+    Returns
+    -------
+    dict
+        - ``rb1``, ``rb2`` [m]: base radii (line-of-action ratios in m/rad), ``neg_rb2`` = -rb2;
+        - ``cos_aw``, ``sin_aw``, ``neg_cos_aw``, ``neg_sin_aw`` [-]: projections of the
+          centres' lateral motion (Y, Z) on the line of action (working pressure angle);
+        - ``p_b`` [m]: base pitch; ``eps_alpha`` [-]: transverse contact ratio;
+        - ``k_impact`` [N/m^e]: the paper's 1e7 N/mm as the SI coefficient of k delta^e;
+        - ``d_contact`` [m], ``cmax_contact`` [N s/m], ``e_contact`` [-];
+        - ``mesh_factor_of_theta1`` (tabulated over the pinion angle, one mesh cycle
+          2 pi / z1, mean 1): the ISO 6336 single/double tooth-pair alternation
+          (:func:`machdyn.elements.gear_mesh.mesh_stiffness_cycle_table`) divided by its
+          mean, the factor on the contact stiffness;
+        - ``K_pair``, ``C_pair``: two bushings in parallel per radial direction, 2 K and 2 C
+          of the nominal values;
+        - ``neg_T_load`` [N m]: the load torque on theta2, opposing its driven sense.
+    """
+    t: dict = {}
+    for tab in tables:
+        t.update({k: tab[k] for k in tab})
+    need = ("z1", "z2", "m", "alpha", "ha_star", "hf_star", "a", "b", "k_contact", "d_contact",
+            "e_contact", "cmax_contact", "T_load", "K_nominal", "C_nominal")
+    missing = [k for k in need if k not in t]
+    if missing:
+        raise MachdynInputError(f"missing symbols {missing}", field=missing[0],
+                                fix="load adams_gear_geometry.yaml, adams_gear_table1.yaml and "
+                                    "adams_gear_model.yaml")
+    pair = SpurGearPair(int(t["z1"]), int(t["z2"]), t["m"], t["alpha"], t["ha_star"], t["hf_star"],
+                        centre_distance_m=t["a"], face_width_m=t["b"])
+    rb1, rb2 = pair.base_radius_m
+    aw = pair.working_pressure_angle_rad
+    eps = pair.transverse_contact_ratio
+    ks = iso6336_single_stiffness(pair.pinion_teeth, pair.gear_teeth, pressure_angle_rad=t["alpha"],
+                                  dedendum_coefficient=t["hf_star"]) * t["b"]
+    table = mesh_stiffness_cycle_table(teeth=pair.pinion_teeth, contact_ratio=eps,
+                                       single_stiffness_n_per_m=ks)
+    x, y, _ = table.as_table()
+    factor = Tabulated(np.asarray(x, float), np.asarray(y, float) / table.mean())
+    e = float(t["e_contact"])
+    # k_contact was loaded as N/mm -> N/m (x 1e3); ADAMS means N/mm^e (model units)
+    k_impact = impact_stiffness_si(t["k_contact"] / 1e3, e)
+    return dict(rb1=rb1, rb2=rb2, neg_rb2=-rb2, cos_aw=math.cos(aw), sin_aw=math.sin(aw),
+                neg_cos_aw=-math.cos(aw), neg_sin_aw=-math.sin(aw), p_b=pair.base_pitch_m,
+                eps_alpha=eps, k_impact=k_impact, e_contact=e, d_contact=t["d_contact"],
+                cmax_contact=t["cmax_contact"], mesh_factor_of_theta1=factor,
+                K_pair=2.0 * t["K_nominal"], C_pair=2.0 * t["C_nominal"],
+                neg_T_load=-t["T_load"])
+
+
+def omega2_statistics(time_s, omega2_rad_s, t_stable_s: float) -> dict:
+    """Mean, RMS and standard deviation of the output speed over the stabilised part.
+
+    The paper's Table 1 and 2 value is "an effective value of omega2 (RMS)" over the
+    revolution-stable section (after ``t_stable_s`` = 2.5 s of 5 s, Sect. 7). The RMS of a
+    speed is ``sqrt(mean^2 + std^2)``, so mean and RMS are reported separately.
+
+    Parameters
+    ----------
+    time_s, omega2_rad_s : array_like
+        Uniformly sampled output speed, rad/s.
+    t_stable_s : float
+        Start of the stabilised part, s.
+
+    Returns
+    -------
+    dict
+        ``omega2_mean_deg_s``, ``omega2_rms_deg_s``, ``omega2_std_deg_s`` [deg/s].
+    """
+    t = np.asarray(time_s, float)
+    w = np.rad2deg(np.asarray(omega2_rad_s, float))[t >= t_stable_s]
+    if w.size < 2:
+        raise MachdynInputError(f"no samples after t_stable = {t_stable_s} s", field="t_stable_s",
+                                fix="simulate past the start of the stabilised part")
+    return dict(omega2_mean_deg_s=float(w.mean()), omega2_rms_deg_s=float(np.sqrt(np.mean(w ** 2))),
+                omega2_std_deg_s=float(w.std()))
