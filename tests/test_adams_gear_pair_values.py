@@ -34,7 +34,9 @@ def test_geometry_and_contact_values(derived):
     assert derived["k_impact"] == pytest.approx(1e7 * 1000 ** 2.2, rel=1e-12)
     assert derived["d_contact"] == pytest.approx(1e-6) and derived["cmax_contact"] == pytest.approx(1e4)
     assert derived["K_pair"] == pytest.approx(2e9) and derived["C_pair"] == pytest.approx(2e6)
-    assert derived["neg_T_load"] == pytest.approx(-10.0)
+    assert derived["c_load"] * 157.0 * 23 / 36 == pytest.approx(10.0, rel=1e-12)   # T_L at nominal speed
+    kt = derived["k_impact_of_theta1"]
+    assert np.allclose(kt.y, derived["k_impact"] * derived["mesh_factor_of_theta1"].y, rtol=1e-14)
 
 
 def test_mesh_factor_periodic_mean_one(derived):

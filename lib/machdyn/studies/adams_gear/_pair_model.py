@@ -43,13 +43,18 @@ def derive_gear_pair(*tables) -> dict:
           mean, the factor on the contact stiffness;
         - ``K_pair``, ``C_pair``: two bushings in parallel per radial direction, 2 K and 2 C
           of the nominal values;
-        - ``neg_T_load`` [N m]: the load torque on theta2, opposing its driven sense.
+        - ``k_impact_of_theta1`` [N/m^e] (tabulated over theta1, one mesh cycle):
+          ``k_impact`` times the mesh factor, the drive- and coast-flank contact stiffness;
+        - ``c_load`` [N m s/rad]: the load as a viscous brake on theta2 that takes ``T_load`` at
+          the nominal output speed ``omega1_step rb1 / rb2`` and nothing at rest (the drive
+          starts from rest, so a constant torque would turn the wheel backwards before the
+          teeth close).
     """
     t: dict = {}
     for tab in tables:
         t.update({k: tab[k] for k in tab})
     need = ("z1", "z2", "m", "alpha", "ha_star", "hf_star", "a", "b", "k_contact", "d_contact",
-            "e_contact", "cmax_contact", "T_load", "K_nominal", "C_nominal")
+            "e_contact", "cmax_contact", "T_load", "K_nominal", "C_nominal", "omega1_step")
     missing = [k for k in need if k not in t]
     if missing:
         raise MachdynInputError(f"missing symbols {missing}", field=missing[0],
@@ -74,7 +79,8 @@ def derive_gear_pair(*tables) -> dict:
                 eps_alpha=eps, k_impact=k_impact, e_contact=e, d_contact=t["d_contact"],
                 cmax_contact=t["cmax_contact"], mesh_factor_of_theta1=factor,
                 K_pair=2.0 * t["K_nominal"], C_pair=2.0 * t["C_nominal"],
-                neg_T_load=-t["T_load"])
+                k_impact_of_theta1=Tabulated(factor.x, k_impact * factor.y),
+                c_load=t["T_load"] / (t["omega1_step"] * rb1 / rb2))
 
 
 def omega2_statistics(time_s, omega2_rad_s, t_stable_s: float) -> dict:
