@@ -17,9 +17,12 @@ from machdyn.errors import MachdynInputError
 from machdyn.kinematics import SpurGearPair
 from machdyn.params import Tabulated
 
-__all__ = ["GEAR_PAIR_MODEL", "derive_gear_pair", "omega2_statistics"]
+__all__ = ["GEAR_PAIR_MODEL", "PAIR_TABLES", "derive_gear_pair", "pair_values", "omega2_statistics"]
 
 GEAR_PAIR_MODEL = "params/models/adams_gear_pair.yaml"
+#: The tables the model file loads, in its order.
+PAIR_TABLES = ("params/adams_gear_geometry.yaml", "params/adams_gear_table1.yaml",
+               "params/adams_gear_model.yaml")
 
 
 def derive_gear_pair(*tables) -> dict:
@@ -81,6 +84,13 @@ def derive_gear_pair(*tables) -> dict:
                 K_pair=2.0 * t["K_nominal"], C_pair=2.0 * t["C_nominal"],
                 k_impact_of_theta1=Tabulated(factor.x, k_impact * factor.y),
                 c_load=t["T_load"] / (t["omega1_step"] * rb1 / rb2))
+
+
+def pair_values() -> dict:
+    """:func:`derive_gear_pair` of the model's tables (:data:`PAIR_TABLES`), SI."""
+    from machdyn.params import load_table
+    from machdyn.paths import resolve
+    return derive_gear_pair(*[load_table(resolve(p)) for p in PAIR_TABLES])
 
 
 def omega2_statistics(time_s, omega2_rad_s, t_stable_s: float) -> dict:

@@ -1,0 +1,91 @@
+"""adams-gear Table 1 (design study) and Table 2 (DOE): one point of the bushing K, C grid.
+
+Orchestration only: a bushing edit of the gear-pair model (:func:`bushing_variant`, through the
+public ``Model`` API), one simulation, and the Table 1/2 quantity (the RMS of omega2 over the
+stabilised part) with what explains it (mean, fluctuation, centre separation, teeth lost).
+Used by ``params/sweeps/adams_gear_table1_ds.yaml`` through :mod:`machdyn.sweep`.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from machdyn.models import load_model, simulate
+from machdyn.paths import resolve
+
+from ._pair_model import GEAR_PAIR_MODEL, omega2_statistics, pair_values
+
+__all__ = ["BUSHINGS", "bushing_variant", "design_point"]
+
+#: The four radial bushing elements of the model (two shafts x two directions).
+BUSHINGS = ("bushing1_y", "bushing1_z", "bushing2_y", "bushing2_z")
+
+
+def bushing_variant(model, K_n_per_m: float, C_ns_per_m: float):
+    """The model with every bushing at stiffness K and damping C (per bushing).
+
+    Each shaft sits on two bushings acting in parallel, so each radial direction gets 2 K
+    and 2 C (the model's elements hold the pair).
+
+    Parameters
+    ----------
+    model : Model
+        The gear-pair model (``params/models/adams_gear_pair.yaml``).
+    K_n_per_m : float
+        Bushing radial stiffness K of one bushing, N/m (1e3 N/mm = 1e6 N/m).
+    C_ns_per_m : float
+        Bushing radial damping C of one bushing, N s/m (1e3 N s/mm = 1e6 N s/m).
+
+    Returns
+    -------
+    Model
+    """
+    for eid in BUSHINGS:
+        model = model.with_params(eid, stiffness=2.0 * float(K_n_per_m), damping=2.0 * float(C_ns_per_m))
+    return model
+
+
+def design_point(K_n_per_m: float, C_ns_per_m: float, t_end_s: float = 5.0,
+                 t_stable_s: float = 2.5, output_rate_hz: float = 2000.0,
+                 model_file: str = GEAR_PAIR_MODEL) -> dict:
+    """One point of the design study / DOE: simulate and reduce to the table's quantities.
+
+    Parameters
+    ----------
+    K_n_per_m, C_ns_per_m : float
+        Bushing stiffness and damping per bushing, SI (N/m, N s/m).
+    t_end_s : float
+        Simulated time, s (the paper: 5 s).
+    t_stable_s : float
+        Start of the "revolution-stable" part for the RMS, s (the paper: 2.5 s).
+    output_rate_hz : float
+        Output sample rate, Hz (2000 = the paper's 0.5 ms output step).
+    model_file : str
+        The model file, repository-relative.
+
+    Returns
+    -------
+    dict
+        ``omega2_rms_deg_s``, ``omega2_mean_deg_s``, ``omega2_std_deg_s`` [deg/s] over
+        ``t >= t_stable_s``; ``omega2_kinematic_deg_s`` (mean input speed over the same part x rb1/rb2);
+        ``max_separation_mm`` (largest centre-distance increase ``z2 - z1``);
+        ``teeth_lost`` (lag of the wheel behind the kinematic angle at the end, in base
+        pitches along the line of action); ``dt_s`` and ``wall_time_sim_s``.
+    """
+    model = bushing_variant(load_model(resolve(model_file)), K_n_per_m, C_ns_per_m)
+    t0 = time.perf_counter()
+    res = simulate(model, float(t_end_s), output_rate_hz=float(output_rate_hz))
+    wall = time.perf_counter() - t0
+    df = res.to_dataframe()
+    t = np.asarray(res.time_s, float)
+    stats = omega2_statistics(t, df["theta2.velocity"].to_numpy(), float(t_stable_s))
+    v = pair_values()
+    rb1, rb2, pb = v["rb1"], v["rb2"], v["p_b"]
+    w1 = df["theta1.velocity"].to_numpy()
+    lag = (df["theta1.position"].to_numpy()[-1] * rb1 - df["theta2.position"].to_numpy()[-1] * rb2)
+    sep = df["z2.position"].to_numpy() - df["z1.position"].to_numpy()
+    stable = t >= float(t_stable_s)
+    return dict(stats, omega2_kinematic_deg_s=float(np.rad2deg(np.mean(w1[stable]) * rb1 / rb2)),
+                max_separation_mm=float(1e3 * np.max(sep)), teeth_lost=float(lag / pb),
+                dt_s=float(res.info["dt_s"]), wall_time_sim_s=float(wall))
