@@ -60,3 +60,14 @@ def test_omega2_statistics_known_answer():
     assert s["omega2_std_deg_s"] == pytest.approx(300.0 / math.sqrt(2), rel=1e-4)
     with pytest.raises(MachdynInputError, match="t_stable"):
         omega2_statistics(t, w, 6.0)
+
+
+def test_separation_limits_against_spur_gear_pair():
+    """The centre-distance increase at eps = 1 against SpurGearPair's own contact ratio."""
+    from machdyn.kinematics import SpurGearPair
+    from machdyn.studies.adams_gear import separation_limits_m
+    lim = separation_limits_m()
+    assert lim["tips_apart"] == pytest.approx(0.0375 + 0.057 - 0.0885)        # r_a1 + r_a2 - a
+    p = SpurGearPair(23, 36, 0.003, math.radians(20), centre_distance_m=0.0885 + lim["unit_contact_ratio"] - 1e-9)
+    assert p.transverse_contact_ratio == pytest.approx(1.0, abs=1e-6)
+    assert 2.0e-3 < lim["unit_contact_ratio"] < 2.2e-3

@@ -17,7 +17,8 @@ from machdyn.errors import MachdynInputError
 from machdyn.kinematics import SpurGearPair
 from machdyn.params import Tabulated
 
-__all__ = ["GEAR_PAIR_MODEL", "PAIR_TABLES", "derive_gear_pair", "pair_values", "omega2_statistics"]
+__all__ = ["GEAR_PAIR_MODEL", "PAIR_TABLES", "derive_gear_pair", "pair_values", "omega2_statistics",
+           "separation_limits_m"]
 
 GEAR_PAIR_MODEL = "params/models/adams_gear_pair.yaml"
 #: The tables the model file loads, in its order.
@@ -119,3 +120,42 @@ def omega2_statistics(time_s, omega2_rad_s, t_stable_s: float) -> dict:
                                 fix="simulate past the start of the stabilised part")
     return dict(omega2_mean_deg_s=float(w.mean()), omega2_rms_deg_s=float(np.sqrt(np.mean(w ** 2))),
                 omega2_std_deg_s=float(w.std()))
+
+
+def separation_limits_m(geometry=None) -> dict:
+    """Centre-distance increases at which the pair loses its overlap, m.
+
+    Parameters
+    ----------
+    geometry : ParamTable or path, optional
+        ``params/adams_gear_geometry.yaml`` (default).
+
+    Returns
+    -------
+    dict
+        ``unit_contact_ratio``: the increase of the centre distance ``a`` at which the
+        transverse contact ratio of :class:`machdyn.kinematics.SpurGearPair` falls to 1
+        (found by ``brentq``; beyond it the mesh has gaps between successive tooth pairs);
+        ``tips_apart``: ``r_a1 + r_a2 - a``, where the tip circles stop overlapping.
+    """
+    from scipy.optimize import brentq
+
+    from machdyn.params import load_table
+    from machdyn.paths import resolve
+    g = load_table(resolve("params/adams_gear_geometry.yaml") if geometry is None else geometry)
+    base = dict(pinion_teeth=int(g["z1"]), gear_teeth=int(g["z2"]), module_m=g["m"],
+                pressure_angle_rad=g["alpha"], addendum_coefficient=g["ha_star"],
+                dedendum_coefficient=g["hf_star"])
+    ref = SpurGearPair(**base, centre_distance_m=g["a"])
+
+    def eps_minus_one(da):
+        # the contact ratio without SpurGearPair's [1, 2) check: path of contact / base pitch
+        a = g["a"] + da
+        rb1, rb2 = ref.base_radius_m
+        ra1, ra2 = ref.tip_radius_m
+        aw = math.acos((rb1 + rb2) / a)
+        path = math.sqrt(ra1 ** 2 - rb1 ** 2) + math.sqrt(ra2 ** 2 - rb2 ** 2) - a * math.sin(aw)
+        return path / ref.base_pitch_m - 1.0
+
+    tips = ref.tip_radius_m[0] + ref.tip_radius_m[1] - g["a"]
+    return dict(unit_contact_ratio=float(brentq(eps_minus_one, 0.0, tips)), tips_apart=float(tips))
