@@ -7,3 +7,4 @@ parameters:            # injected by papermill
   seed: 20261216
   output_dir: figures/adams_gear_fig06_08_housing_velocity
   gmf_dominance_db_min: 6.0      # qualitative criterion: GMF stands >= 6 dB over every other line at the paper's sampling
+  criterion_commit: "cd907c296a67"      # the commit that fixed gmf_dominance_db_min
