@@ -37,6 +37,9 @@ def test_geometry_and_contact_values(derived):
     assert derived["c_load"] * 157.0 * 23 / 36 == pytest.approx(10.0, rel=1e-12)   # T_L at nominal speed
     kt = derived["k_impact_of_theta1"]
     assert np.allclose(kt.y, derived["k_impact"] * derived["mesh_factor_of_theta1"].y, rtol=1e-14)
+    km = derived["k_mesh_of_theta1"]        # ISO 6336: c' = 12.75 N/(mm um), mean c' (0.75 eps + 0.25), b = 30 mm
+    mean = np.trapezoid(km.y, km.x) / km.x[-1]
+    assert mean == pytest.approx(12.75e9 * (0.75 * derived["eps_alpha"] + 0.25) * 0.03, rel=0.01)
 
 
 def test_mesh_factor_periodic_mean_one(derived):

@@ -47,6 +47,9 @@ def derive_gear_pair(*tables) -> dict:
           mean, the factor on the contact stiffness;
         - ``K_pair``, ``C_pair``: two bushings in parallel per radial direction, 2 K and 2 C
           of the nominal values;
+        - ``k_mesh_of_theta1`` [N/m] (tabulated over theta1, one mesh cycle): the ISO 6336
+          mesh stiffness itself (single/double pair, mean c_gamma_alpha b), the linear mesh
+          law of the interim model;
         - ``k_impact_of_theta1`` [N/m^e] (tabulated over theta1, one mesh cycle):
           ``k_impact`` times the mesh factor, the drive- and coast-flank contact stiffness;
         - ``c_load`` [N m s/rad]: the load as a viscous brake on theta2 that takes ``T_load`` at
@@ -84,6 +87,7 @@ def derive_gear_pair(*tables) -> dict:
                 cmax_contact=t["cmax_contact"], mesh_factor_of_theta1=factor,
                 K_pair=2.0 * t["K_nominal"], C_pair=2.0 * t["C_nominal"],
                 k_impact_of_theta1=Tabulated(factor.x, k_impact * factor.y),
+                k_mesh_of_theta1=Tabulated(np.asarray(x, float), np.asarray(y, float)),
                 c_load=t["T_load"] / (t["omega1_step"] * rb1 / rb2))
 
 
