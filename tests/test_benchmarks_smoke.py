@@ -25,7 +25,7 @@ def _bench_on_path(monkeypatch):
 def test_every_benchmark_script_is_covered():
     scripts = {p.stem for p in BENCH.glob("*.py")}
     covered = {"bench_integrators", "diagnose_runtime", "diagnose_suite", "run_all",
-               "handwritten_dalpiaz1992"}
+               "handwritten_dalpiaz1992", "bench_adams_gear"}
     assert scripts <= covered, f"add a smoke test for {sorted(scripts - covered)}"
 
 
@@ -76,3 +76,13 @@ def test_run_all_smoke(monkeypatch):
     mod.main(["--smoke"])
     assert [c[0] for c in called] == ["integrators", "diagnose"]
     assert all("--smoke" in c[1] for c in called)
+
+
+def test_bench_adams_gear_smoke():
+    mod = importlib.import_module("bench_adams_gear")
+    lines = []
+    rows = mod.main(["--smoke"], out=lines.append)
+    by = {r[0]: r[1] for r in rows}
+    assert by["FD (specialised) wall"] > 0 and by["solve_ivp (LSODA) wall"] > 0
+    assert by["delta.position max diff / range"] < 1e-3      # the two integrators agree
+    assert any("ratio" in ln for ln in lines)
