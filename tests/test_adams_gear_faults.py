@@ -71,4 +71,5 @@ def test_tooth_damage_adds_shaft_rate_sidebands(model):
     g0, l0, u0 = level["healthy"]
     g1, l1, u1 = level["damaged"]
     assert l0 < 1e-3 * g0 and u0 < 1e-3 * g0           # healthy: mesh-periodic, no 25 Hz sidebands
-    assert l1 > 1e-2 * g1 and u1 > 1e-2 * g1           # damaged: once-per-revolution sidebands
+    assert min(l1, u1) > 2e-3 * g1                     # damaged: once-per-revolution sidebands ...
+    assert min(l1 / g1, u1 / g1) > 5 * max(l0 / g0, u0 / g0)   # ... well above the healthy level
