@@ -39,7 +39,7 @@ def _constant_speed_model():
     return m.with_params("theta2", velocity=w1 * v["rb1"] / v["rb2"])
 
 
-def fd_vs_reference(t_end_s: float, output_rate_hz: float = 20000.0) -> dict:
+def fd_vs_reference(t_end_s: float, output_rate_hz: float = 100000.0) -> dict:
     """Wall times and agreement of the FD kernel and solve_ivp on the same window."""
     from machdyn.models import simulate
     m = _constant_speed_model()
