@@ -57,8 +57,3 @@ values:
     unit: N*s/mm
     description: "bushing radial damping of the nominal model, per bushing"
     source: "Sect. 7: the design study holds C = 1e3 N s/mm"
-  q_mesh:
-    value: 5.0
-    unit: us
-    description: "mesh damping time constant of the interim linear mesh law, c = q k"
-    source: "reconstructed - about 5 % of critical damping at the torsional mesh mode (omega ~ 2.1e4 rad/s: q = 2 x 0.05 / omega = 4.7 us), a usual gear-mesh damping ratio (0.03-0.1)"
