@@ -25,7 +25,7 @@ def _bench_on_path(monkeypatch):
 def test_every_benchmark_script_is_covered():
     scripts = {p.stem for p in BENCH.glob("*.py")}
     covered = {"bench_integrators", "diagnose_runtime", "diagnose_suite", "run_all",
-               "handwritten_dalpiaz1992", "bench_rivola2002"}
+               "handwritten_dalpiaz1992", "bench_rivola2002", "bench_adams_gear"}
     assert scripts <= covered, f"add a smoke test for {sorted(scripts - covered)}"
 
 
@@ -75,8 +75,10 @@ def test_run_all_smoke(monkeypatch):
                         lambda argv=None: called.append(("diagnose", argv)))
     monkeypatch.setattr(sys.modules["bench_rivola2002"], "main",
                         lambda argv=None, **k: called.append(("rivola2002", argv)))
+    monkeypatch.setattr(sys.modules["bench_adams_gear"], "main",
+                        lambda argv=None, **k: called.append(("adams_gear", argv)))
     mod.main(["--smoke"])
-    assert [c[0] for c in called] == ["integrators", "rivola2002", "diagnose"]
+    assert [c[0] for c in called] == ["integrators", "rivola2002", "adams_gear", "diagnose"]
     assert all("--smoke" in c[1] for c in called)
 
 
@@ -88,3 +90,13 @@ def test_bench_rivola2002_smoke():
     assert any(n.startswith("simulate() one revolution") for n in names)
     assert any(n.startswith("ratio solve_ivp / FD") for n in names)
     assert all(r[1] > 0 for r in rows)
+
+
+def test_bench_adams_gear_smoke():
+    mod = importlib.import_module("bench_adams_gear")
+    lines = []
+    rows = mod.main(["--smoke"], out=lines.append)
+    by = {r[0]: r[1] for r in rows}
+    assert by["FD (specialised) wall"] > 0 and by["solve_ivp (LSODA) wall"] > 0
+    assert by["delta.position max diff / range"] < 1e-3      # the two integrators agree
+    assert any("ratio" in ln for ln in lines)

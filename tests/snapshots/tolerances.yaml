@@ -44,3 +44,5 @@ rivola2002_fig13_broken_spring: {rel: 0.02, abs: 1.0e-6}
 # Figs. 10, 12: contact-force shares and peak rises of the 12-dof model (impacts)
 rivola2002_fig10_contact_force: {rel: 0.02, abs: 1.0e-6}
 rivola2002_fig12_increased_backlash: {rel: 0.05, abs: 0.05}
+# adams-gear Figs. 1, 9: synthetic line records through diagnose_gear (FFT, medians), round-off only
+adams_gear_fig01_09_normal_spectrum: {rel: 1.0e-6, abs: 1.0e-6}
