@@ -21,6 +21,7 @@ from ._acquisition import (AcquisitionChain, AcquisitionInfo, ClippingWarning,
 from ._bench_recording import BENCH_SOURCE, write_bench_recording
 from ._case_structure import CaseMode, CaseStructure, foh_frf_error_bound
 from ._params import BENCH_PARAMS_FILE, load_bench_params
+from ._oos_truth import OOS_SUITE_FILE, OosCase, OosSuite, load_oos_suite, oos_recording
 from ._tach import cam_angle_constant_speed, tach_signal, tach_times_from_angle
 from ._vibrometer import (DERIVATIVE_METHODS, LaserVibrometer, VibrometerRecord,
                           derivative_frequency_response, numerical_acceleration)
@@ -30,4 +31,5 @@ __all__ = ["AcquisitionChain", "AcquisitionInfo", "ClippingWarning", "decimation
            "foh_frf_error_bound", "BENCH_PARAMS_FILE", "load_bench_params",
            "cam_angle_constant_speed", "tach_signal", "tach_times_from_angle",
            "DERIVATIVE_METHODS", "LaserVibrometer", "VibrometerRecord",
-           "derivative_frequency_response", "numerical_acceleration"]
+           "derivative_frequency_response", "numerical_acceleration",
+           "OOS_SUITE_FILE", "OosCase", "OosSuite", "load_oos_suite", "oos_recording"]

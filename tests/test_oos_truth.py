@@ -1,0 +1,131 @@
+"""The out-of-sample suite's truth generator (machdyn.bench._oos_truth): laws and edits.
+
+Reference values: finite differences of the laws' own positions (their derivatives must be
+the exact chain rule), the uncoupled resonator frequency sqrt(k/m), mass conservation,
+seeded determinism. The generator must not use the diagnoser's hypothesis classes.
+"""
+from __future__ import annotations
+
+import ast
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from machdyn.bench import _oos_truth as oos
+from machdyn.errors import MachdynInputError
+
+
+@pytest.fixture(scope="module")
+def suite():
+    return oos.load_oos_suite()
+
+
+def _fd_check(law, t):
+    h = 1e-6
+    x, v, a = law.evaluate(t)
+    xp, _, _ = law.evaluate(t + h)
+    xm, _, _ = law.evaluate(t - h)
+    vp = law.evaluate(t + h)[1]
+    vm = law.evaluate(t - h)[1]
+    np.testing.assert_allclose(v, (xp - xm) / (2 * h), rtol=1e-5, atol=1e-9 * np.max(np.abs(v)))
+    np.testing.assert_allclose(a, (vp - vm) / (2 * h), rtol=1e-4, atol=1e-6 * np.max(np.abs(a)))
+
+
+def test_speed_ripple_law_is_the_exact_chain_rule(suite):
+    m = oos._paper1(suite)
+    base = m.inputs[0].law
+    w = oos._cycle_omega(m)
+    law = oos._SpeedRippleLaw(base, w, 3, 0.02, 0.4)
+    t = np.linspace(0.001, 0.119, 57)
+    _fd_check(law, t)
+    # the cam angle advances exactly one revolution per nominal period (no drift)
+    T = 2 * math.pi / w
+    x0, _, _ = law.evaluate(np.array([0.0, T]))
+    xb, _, _ = base.evaluate(np.array([0.0, T]))
+    np.testing.assert_allclose(x0, xb, atol=1e-12)
+
+
+def test_waviness_law_adds_the_lobes(suite):
+    m = oos._paper1(suite)
+    w = oos._cycle_omega(m)
+    law = oos._WavinessLaw(m.inputs[0].law, w, 23, 1.5e-6, 0.3)
+    t = np.linspace(0.001, 0.119, 41)
+    _fd_check(law, t)
+    d = law.evaluate(t)[0] - m.inputs[0].law.evaluate(t)[0]
+    np.testing.assert_allclose(d, 1.5e-6 * np.sin(23 * w * t + 0.3), atol=1e-15)
+
+
+def test_perturbation_is_seeded_and_bounded(suite):
+    c = suite.case("dev_null_a")
+    a = oos.truth_model(c, suite)
+    b = oos.truth_model(c, suite)
+    p = oos._paper1(suite)
+    for d0, d1, d2 in zip(p.dofs, a.dofs, b.dofs):
+        assert d1.mass == d2.mass
+        assert abs(d1.mass / d0.mass - 1) <= suite.perturbation["masses"] + 1e-12
+    k0 = p.element("lever").params["stiffness"]
+    k1 = a.element("lever").params["stiffness"]
+    assert k1 != k0 and abs(k1 / k0 - 1) <= suite.perturbation["stiffness"]
+    other = oos.truth_model(c, suite, perturbation_seed=c.seed + 1)
+    assert other.element("lever").params["stiffness"] != k1
+
+
+def test_added_mode_keeps_mass_and_frequency(suite):
+    c = suite.case("dev_mode_410hz")
+    p = oos._paper1(suite)
+    m = oos._effect_added_mode(p, c.effects[0])
+    assert math.isclose(sum(d.mass for d in m.dofs), sum(d.mass for d in p.dofs), rel_tol=1e-12)
+    mt = m.dof("oos_mode_y3").mass
+    k = m.element("oos_mode_y3_mount").params["stiffness"]
+    assert math.isclose(math.sqrt(k / mt) / (2 * math.pi), 410.0, rel_tol=1e-12)
+
+
+def test_table_tilt_and_constant_base(suite):
+    p = oos._paper1(suite)
+    k = p.element("rod").params["stiffness"]
+    t = oos._effect_stiffness_table_tilt(p, {"element": "rod", "relative_change_over_stroke": 0.45})
+    kt = t.element("rod").params["stiffness"]
+    r = np.asarray(kt.y) / np.asarray(k.y)
+    assert math.isclose(r[-1] - r[0], 0.45, rel_tol=1e-12)
+    b = oos.base_model(suite.case("test_k3_constant"), suite)
+    assert isinstance(b.element("rod").params["stiffness"], float)
+
+
+def test_unknown_effect_kind_is_refused(tmp_path, suite):
+    text = Path(suite.path).read_text().replace("kind: clearance_scale, element: cam_roller",
+                                                "kind: clearance_scal, element: cam_roller", 1)
+    f = tmp_path / "suite.yaml"
+    f.write_text(text)
+    with pytest.raises(MachdynInputError, match="clearance_scal"):
+        oos.load_oos_suite(f)
+
+
+def test_generator_is_independent_of_the_hypotheses():
+    tree = ast.parse(Path(oos.__file__).read_text())
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Import, ast.ImportFrom)):
+            mod = getattr(node, "module", "") or ""
+            names = [a.name for a in node.names]
+            assert "diagnose" not in mod and not any("diagnose" in n for n in names), mod
+
+
+@pytest.mark.slow
+def test_one_recording_end_to_end(suite, tmp_path):
+    """A registered case made as registered: SNR and interference as stated (slow: reference path)."""
+    c = suite.case("test_mode_620hz")
+    base, rec, info = oos.oos_recording(c, suite, cache_dir=tmp_path)
+    y = np.asarray(rec.channels["signal"].data)
+    assert rec.synthetic and y.size == int(round(suite.cycles / (500 / 60) * suite.acquisition["rate_hz"]))
+    assert math.isclose(info["single_cycle_snr"], suite.noise["snr_per_cycle"], rel_tol=1e-9)
+    (hz, amp), = info["interference"]
+    assert hz == 231.3 and math.isclose(amp, 3.0 * info["effect_rms"], rel_tol=1e-12)
+    assert info["adc_clipped"] == 0
+    # the stored truth (data/synthetic/oos_paper1, committed) is what the generator makes now
+    from machdyn.paths import resolve
+    key = oos._cache_key(c, suite, {"pert_seed": info["perturbation_seed"]})
+    stored = resolve(oos.TRUTH_STORE) / f"{c.id}-{key}.npy"
+    if stored.exists():
+        fresh = np.load(next(tmp_path.glob(f"{c.id}-*.npy")))
+        np.testing.assert_allclose(np.load(stored), fresh, rtol=0, atol=1e-6 * np.max(np.abs(fresh)))
