@@ -129,3 +129,26 @@ def test_one_recording_end_to_end(suite, tmp_path):
     if stored.exists():
         fresh = np.load(next(tmp_path.glob(f"{c.id}-*.npy")))
         np.testing.assert_allclose(np.load(stored), fresh, rtol=0, atol=1e-6 * np.max(np.abs(fresh)))
+
+
+# ------------------------------------------------------------------ the registered scoring rule
+def test_scoring_rule_as_registered(suite):
+    from machdyn.diagnose._oos_suite import classify
+    c = suite.case("test_backlash_g2")        # accept backlash; partners friction, hertz
+    assert classify(c, "missing_physics", "backlash", place_ok=True) == "correct"
+    assert classify(c, "missing_physics", "backlash", place_ok=False) == "wrong"
+    assert classify(c, "missing_physics", "coulomb_friction", place_ok=True) == "wrong"
+    assert classify(c, "ambiguous", None, ("backlash", "hertz_contact")) == "correct"
+    assert classify(c, "ambiguous", None, ("backlash", "unmodelled_mode")) == "ambiguous_ok"
+    assert classify(c, "ambiguous", None, ("backlash", "unmodelled_mode", "squeeze_film",
+                                           "damping_change")) == "wrong"
+    assert classify(c, "ambiguous", None, ("coulomb_friction", "hertz_contact")) == "wrong"
+    assert classify(c, "no_significant_mismatch", None) == "missed"
+    assert classify(c, "unexplained_mismatch", None) == "wrong"
+    n = suite.case("test_null_a")
+    assert classify(n, "no_significant_mismatch", None) == "correct"
+    assert classify(n, "missing_physics", "backlash") == "wrong"
+    assert classify(n, "ambiguous", None, ("backlash",)) == "wrong"
+    off = suite.case("test_null_damping_off")
+    assert classify(off, "missing_physics", "damping_change") == "correct"
+    assert classify(off, "missing_physics", "stiffness_change") == "wrong"
