@@ -53,3 +53,15 @@ def test_help_does_not_import_the_diagnosis():
     assert out.returncode == 0, out.stderr
     assert out.stdout.split() == ["False", "True"]
     # ... and the diagnose sub-command still gets its full options (test_subcommand_help)
+
+
+@pytest.mark.parametrize("model_file", ["params/models/dalpiaz1992_3dof.yaml",
+                                        "params/models/adams_gear_pair.yaml",
+                                        "params/models/rivola2002_12dof.yaml"])
+def test_check_reads_a_model_file_as_a_model(model_file, capsys):
+    """README: `python -m machdyn check params/models/<file>.yaml` validates a model (a model
+    file with `values:` paper tables must not be taken for a params table)."""
+    from machdyn.paths import resolve
+    assert main(["check", str(resolve(model_file))]) == 0
+    out = capsys.readouterr().out
+    assert ": model '" in out

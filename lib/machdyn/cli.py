@@ -95,7 +95,8 @@ def _cmd_check(args) -> int:
 
         _load_run_file(path)
         print(f"{path}: run file for {data['notebook']}: {sorted(data['parameters'])}")
-    elif isinstance(data, dict) and "values" in data:
+    elif isinstance(data, dict) and "values" in data and not ("model" in data and "dofs" in data):
+        # a model file may also have `values:` (its paper tables): model + dofs decide
         from .params import load_table
 
         table = load_table(path)
