@@ -22,20 +22,34 @@ HISTORIES = ("position", "velocity", "acceleration", "coupled_position", "couple
              "input_velocity", "reaction_force")
 
 
+#: the papers' large models: their specialised modules take minutes to compile on a loaded
+#: 2-core machine (one module per element, 20-40 elements), so `make test` (CI) checks them
+#: under `make validate` (marker `slow`); every element type they use is also in a small demo
+#: model (demo_cam_rotating_2dof, demo_belt_cam_impact_2dof, ...) that CI does check
+LARGE_MODELS = {"rivola2002_12dof", "rivola2002_valvetrain", "adams_gear_pair"}
+
+
 def _models():
     out = []
     for f in sorted(resolve("params/models").glob("*.yaml")):
         if "model" in yaml.safe_load(f.read_text()):   # dalpiaz1992_truth.yaml is a table
-            out.append((f.stem, lambda f=f: load_model(f)))
+            marks = [pytest.mark.slow] if f.stem in LARGE_MODELS else []
+            out.append(pytest.param(f.stem, lambda f=f: load_model(f), marks=marks, id=f.stem))
 
     def truth():
         from machdyn.studies import truth_model
         return truth_model()
-    out.append(("bench_truth_mechanism", truth))
+    out.append(pytest.param("bench_truth_mechanism", truth, id="bench_truth_mechanism"))
     return out
 
 
-@pytest.mark.parametrize("name,make", _models(), ids=[n for n, _ in _models()])
+def test_every_large_model_exists():
+    """The slow list names real model files (a renamed model must not drop out silently)."""
+    stems = {f.stem for f in resolve("params/models").glob("*.yaml")}
+    assert LARGE_MODELS <= stems
+
+
+@pytest.mark.parametrize("name,make", _models())
 def test_specialised_equals_generic_on_every_model(name, make):
     model = make()
     # a start off equilibrium, so that models driven by a placeholder input (constant) move
