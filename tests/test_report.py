@@ -100,6 +100,17 @@ def test_write_rows_round_trip_and_hashes(tmp_path):
         report.read_rows(tmp_path / "nothing")
 
 
+def test_write_rows_takes_relative_params_paths_from_the_repo_root(tmp_path, monkeypatch):
+    """A notebook runs in notebooks/: a params path relative to the repo must still hash."""
+    import hashlib
+    monkeypatch.chdir(tmp_path)                      # not the repository root
+    rows = [report.make_row(paper="machdyn", item="demo", quantity="q", verdict="reproduced", **EV)]
+    report.write_rows(tmp_path, rows, params_files=["params/dalpiaz1992_table1.yaml"])
+    got = report.read_rows(tmp_path)
+    want = hashlib.sha256((repo_root() / "params/dalpiaz1992_table1.yaml").read_bytes()).hexdigest()
+    assert got["params_sha256"] == {"params/dalpiaz1992_table1.yaml": want}
+
+
 def test_markdown_renders_ranges_and_failed():
     rows = [_row(paper_value=[135.0, 145.0], reproduced_value=[130.0, 150.0]),
             _row("b", verdict="failed", reason="notebook b failed in cell 4")]

@@ -235,7 +235,8 @@ def write_rows(output_dir: str | os.PathLike, rows: Sequence[Mapping], *,
     seed : int, optional
         The run's random seed (provenance).
     params_files : iterable of path-like
-        Params/model files the notebook used; their sha256 goes into the provenance.
+        Params/model files the notebook used; their sha256 goes into the provenance. A
+        relative path is taken from the repository root (a notebook runs in ``notebooks/``).
 
     Returns
     -------
@@ -243,7 +244,9 @@ def write_rows(output_dir: str | os.PathLike, rows: Sequence[Mapping], *,
         The written file.
     """
     checked = [make_row(**{k: r.get(k) for k in _ROW_KEYS if k in r}) for r in rows]
-    hashes = {_repo_relative(p): sha256_file(p) for p in params_files}
+    from .paths import resolve
+    files = [resolve(p) for p in params_files]
+    hashes = {_repo_relative(p): sha256_file(p) for p in files}
     payload = {"rows": checked, "seed": seed, "params_sha256": hashes}
     out = Path(output_dir) / ROWS_FILE
     atomic_write_text(out, json.dumps(payload, indent=1) + "\n")
