@@ -46,3 +46,7 @@ rivola2002_fig10_contact_force: {rel: 0.02, abs: 1.0e-6}
 rivola2002_fig12_increased_backlash: {rel: 0.05, abs: 0.05}
 # adams-gear Figs. 1, 9: synthetic line records through diagnose_gear (FFT, medians), round-off only
 adams_gear_fig01_09_normal_spectrum: {rel: 1.0e-6, abs: 1.0e-6}
+# adams-gear Table 1 and Figs. 6-8: gear-pair simulations with IMPACT flanks (contact
+# switching amplifies round-off like paper 1's impacts): the simulation default
+adams_gear_table1_design_study: {rel: 0.02, abs: 1.0e-6}
+adams_gear_fig06_08_housing_velocity: {rel: 0.02, abs: 1.0e-6}
