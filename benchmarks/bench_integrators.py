@@ -123,7 +123,7 @@ def main(argv=None, out=print):
         buf = np.zeros((n // block, nch))
         wk = work_buffer(cm.mass.size, cm.n_couplings, cm.el_type.size, 1, 0)
         kern(dt, n, block, cm.mass, cm.w_init, cm.v_init, xin, vin, np.zeros_like(xin), fext,
-             *cm.arrays, buf, wk)
+             *cm.fd_arrays, np.zeros((0, 0)), buf, wk)
         return buf
 
     def hand_run(nodes=None):

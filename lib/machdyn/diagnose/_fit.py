@@ -691,7 +691,7 @@ def _stability_of(model):
     coordinates): the same values give the same limit, whichever Model object holds them."""
     cm = model.compile() if hasattr(model, "compile") else model
     h = hashlib.sha1()
-    for arr in (cm.mass, cm.w_init) + tuple(cm.arrays):
+    for arr in (cm.mass, cm.w_init) + tuple(cm.arrays) + (cm.imp_ab, cm.imp_c):
         a = np.ascontiguousarray(arr)
         h.update(repr((a.dtype.str, a.shape)).encode())
         h.update(a.tobytes())

@@ -12,7 +12,9 @@ generalised form for any damping (``= 0.25 m / c`` for one dof), with C assemble
 contact dampers and the squeeze film at its minimum film thickness (its largest ``c``).
 The stroke is swept by moving every tabulated coordinate (dofs and inputs) through its
 table range jointly (same fraction), 101 positions; Hertz contacts count as rigid (the
-rib stiffness bounds the series stiffness from above).
+rib stiffness bounds the series stiffness from above). Dampers taken implicitly
+(``implicit_damping: true``, central velocity in the step, :mod:`machdyn.integrators.fd_kernel`)
+are left out of C: the damping rule does not apply to them.
 """
 from __future__ import annotations
 
@@ -81,6 +83,8 @@ def stable_time_step(model, n_positions=101) -> StabilityLimit:
             elif kind == B.END_INPUT:
                 xin[idx] = lo + s * (hi - lo)
         M, K, C = linearised_matrices(cm, w, xin, damping="max")
+        if cm.imp_c.size:   # central-velocity (implicit) dampers: no damping rule
+            C = C - cm.implicit_damping_matrix()
         Ks = K * np.outer(minv_sqrt, minv_sqrt)
         Cs = C * np.outer(minv_sqrt, minv_sqrt)
         om2 = max(om2, float(linalg.eigvalsh(Ks)[-1]))

@@ -30,7 +30,8 @@ _DAMP_DIM = {"translational": "damping", "rotational": "rotational_damping"}
 _FORCE_DIM = {"translational": "force", "rotational": "torque"}
 
 _ELEMENT_KEYS = {
-    "spring_damper": ("stiffness", "damping", "damping_q", "offset", "preload"),
+    "spring_damper": ("stiffness", "damping", "damping_q", "offset", "preload",
+                      "implicit_damping"),
     "gap_contact": ("clearance_total", "stiffness", "damping", "damping_q", "hertz",
                     "squeeze_film", "side", "clearance"),
     "coulomb_friction": ("mu", "seal_force", "normal_force", "normal_from", "normal_ratio"),
@@ -366,6 +367,14 @@ def _element(ctx, node, i, parts, all_ids):
         for key, dim in (("offset", _POS_DIM[kind]), ("preload", _FORCE_DIM[kind])):
             if node.get(key) is not None:
                 p[key] = _quantity(ctx, node[key], dim, f"{f}.{key}")
+        if node.get("implicit_damping") is not None:
+            if not isinstance(node["implicit_damping"], bool):
+                raise ctx.err(f"implicit_damping must be true or false, got "
+                              f"{node['implicit_damping']!r}", f"{f}.implicit_damping",
+                              "write implicit_damping: true (damper taken with the central "
+                              "velocity in the FD step)")
+            if node["implicit_damping"]:
+                p["implicit_damping"] = True
     if typ == "gap_contact":
         if ("side" in node) == ("clearance_total" in node):
             raise ctx.err("give clearance_total (two-sided gap) or side (+ clearance: "

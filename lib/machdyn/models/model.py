@@ -31,7 +31,7 @@ GROUND = "ground"
 #: parameters each element type accepts (SI values) -> required?
 ELEMENT_PARAMS = {
     "spring_damper": {"stiffness": True, "damping": False, "damping_q": False,
-                      "offset": False, "preload": False},
+                      "offset": False, "preload": False, "implicit_damping": False},
     "gap_contact": {"clearance_total": False, "stiffness": True, "damping": False,
                     "damping_q": False, "hertz": False, "squeeze_film": False,
                     "side": False, "clearance": False},
@@ -239,6 +239,40 @@ def impact_stability_penetration(params) -> float:
         kmax = float(np.max(k.y)) if isinstance(k, PositionTable) else float(k)
         return float((float(fs) / kmax) ** (1.0 / e))
     return float(params.get("penetration_depth") or 0.0)
+
+
+def implicit_damping_coefficient(params) -> float:
+    """The constant c [N s/m] of a spring_damper taken implicitly: ``damping``, or
+    ``damping_q`` times a constant stiffness."""
+    if params.get("damping") is not None:
+        return float(params["damping"])
+    return float(params.get("damping_q") or 0.0) * float(params["stiffness"])
+
+
+def _validate_implicit_damper(e, f, src, dof_ids, input_ids, elements):
+    """``implicit_damping: true`` needs a constant c between dofs, the ground or inputs,
+    and no Coulomb friction on a dof it damps (the stick rule is explicit)."""
+    def bad(what, key, fix):
+        raise MachdynInputError(f"spring_damper '{e.id}': implicit_damping {what}", file=src,
+                                field=f"{f}.{key}", fix=fix)
+
+    p = e.params
+    if p.get("damping") is None and p.get("damping_q") is None:
+        bad("needs a damping", "damping", "add damping: {value: ..., unit: N*s/m} or drop "
+            "implicit_damping")
+    if p.get("damping") is None and isinstance(p.get("stiffness"), PositionTable):
+        bad("needs a constant c: damping_q with a tabulated stiffness varies with the "
+            "position", "damping_q", "give a constant damping: {value, unit: N*s/m}")
+    for end in (e.a, e.b):
+        if end != GROUND and end not in dof_ids and end not in input_ids:
+            bad(f"acts between dofs, the ground or inputs, not the coupled coordinate "
+                f"'{end}'", "between", "put the damper on the dofs (a coupled coordinate's "
+                "ratio depends on the position), or drop implicit_damping")
+    for other in elements:
+        if other.type == "coulomb_friction" and other.b in (e.a, e.b):
+            bad(f"cannot share dof '{other.b}' with the Coulomb friction '{other.id}' (its "
+                "stick rule is explicit)", "implicit_damping",
+                "drop implicit_damping on this element")
 
 
 def _validate_new_element(e, f, src):
@@ -555,6 +589,9 @@ class Model:
                     if val is not None and not isinstance(val, PositionTable) and val < 0:
                         raise MachdynInputError(f"{key} must be >= 0", file=src,
                                                 field=f"{f}.{key}", fix="give a value >= 0")
+            if e.type == "spring_damper" and e.params.get("implicit_damping"):
+                _validate_implicit_damper(e, f, src, dof_ids, {i.id for i in self.inputs},
+                                          self.elements)
             if e.type in ("impact", "belt", "nonlinear_spring"):
                 _validate_new_element(e, f, src)
             if e.type == "gap_contact":
@@ -608,12 +645,42 @@ class CompiledModel:
     tables: tuple
     ext_laws: tuple
     table_coords: tuple  # (kind, idx) of every table coordinate used (for stroke sweeps)
+    #: implicit dampers (``implicit_damping: true``): ``(n_imp, 5)`` element index and
+    #: endpoint kinds/indices (``fd_kernel.IMP_*`` columns), their c, the dofs they touch
+    imp_ab: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros((0, 5), np.int64))
+    imp_c: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(0))
+    imp_dofs: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(0, np.int64))
 
     @property
     def arrays(self) -> tuple:
         """Element/coupling/table arrays in the order of ``assemble_forces``."""
         return (self.el_type, self.ea_kind, self.ea_idx, self.eb_kind, self.eb_idx, self.el_fp,
                 self.el_ip, self.cp_master, self.cp_table, self.cp_c0) + tuple(self.tables)
+
+    @property
+    def fd_arrays(self) -> tuple:
+        """:attr:`arrays` for the FD kernel: the implicit dampers' c removed from ``el_fp``
+        (the kernel applies them itself), followed by ``imp_ab, imp_c, imp_dofs``."""
+        arr = list(self.arrays)
+        if self.imp_c.size:
+            fp = self.el_fp.copy()
+            fp[self.imp_ab[:, 0], B.FP_C] = 0.0
+            fp[self.imp_ab[:, 0], B.FP_Q] = 0.0
+            arr[5] = fp
+        return tuple(arr) + (self.imp_ab, self.imp_c, self.imp_dofs)
+
+    def implicit_damping_matrix(self) -> np.ndarray:
+        """``(n_dof, n_dof)`` damping matrix of the implicit dampers alone [N s/m]."""
+        n = self.mass.size
+        C = np.zeros((n, n))
+        for (_, ak, ai, bk, bi), c in zip(self.imp_ab, self.imp_c):
+            ends = [i for k, i in ((ak, ai), (bk, bi)) if k == B.END_DOF]
+            for i in ends:
+                C[i, i] += c
+            if len(ends) == 2:
+                C[ends[0], ends[1]] -= c
+                C[ends[1], ends[0]] -= c
+        return C
 
     @classmethod
     def from_model(cls, model: Model) -> "CompiledModel":
@@ -768,6 +835,15 @@ class CompiledModel:
                 fp[e, B.FP_Q] = float(p.get("damping_q") or 0.0)
                 fp[e, B.FP_C] = float(p.get("damping") or 0.0)
                 fp[e, B.FP_STAB] = float(p.get("stability_deflection") or 0.0)
+        imp = [e for e, el in enumerate(model.elements)
+               if el.type == "spring_damper" and el.params.get("implicit_damping")]
+        imp_ab = np.array([[e, ea_k[e], ea_i[e], eb_k[e], eb_i[e]] for e in imp],
+                          np.int64).reshape(-1, 5)
+        imp_c = np.array([implicit_damping_coefficient(model.elements[e].params) for e in imp],
+                         float)
+        imp_dofs = np.array(sorted({int(i) for row in imp_ab for k, i in
+                                    ((row[1], row[2]), (row[3], row[4])) if k == B.END_DOF}),
+                            np.int64)
         obj = cls(model=model,
                    mass=np.array([d.mass for d in model.dofs], float),
                    w_init=np.array([d.position for d in model.dofs], float),
@@ -775,7 +851,8 @@ class CompiledModel:
                    el_type=etype, ea_kind=ea_k, ea_idx=ea_i, eb_kind=eb_k, eb_idx=eb_i,
                    el_fp=fp, el_ip=ip, cp_master=cp_master, cp_table=cp_table, cp_c0=cp_c0,
                    tables=build_tables(tables), ext_laws=tuple(ext_laws),
-                   table_coords=tuple(table_coords))
+                   table_coords=tuple(table_coords), imp_ab=imp_ab, imp_c=imp_c,
+                   imp_dofs=imp_dofs)
         return obj.finish_couplings()
 
     def finish_couplings(self):

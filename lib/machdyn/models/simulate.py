@@ -19,7 +19,7 @@ import numpy as np
 from machdyn.errors import MachdynInputError
 from machdyn.integrators.decimation import (auto_time_step, block_average, decimation_plan,
                                             fir_decimate)
-from machdyn.integrators.fd_kernel import channel_count, work_buffer
+from machdyn.integrators.fd_kernel import channel_count, implicit_damping_matrix, work_buffer
 from machdyn.integrators.specialise import mark_compiled, select_kernel
 from machdyn.integrators.reference import integrate_reference
 from machdyn.integrators.stability import stable_time_step
@@ -204,6 +204,8 @@ def _run_fd(cm, dt, n_samples, block, xin, vin, ain, fext, w0, v0, splits, kerne
     n_ch = channel_count(n_dof, n_cp, n_el, n_in)
     out = np.zeros((n_samples // block, n_ch))
     work = work_buffer(n_dof, n_cp, n_el, n_in, fext.shape[0])
+    arrays = cm.fd_arrays
+    imp_G = implicit_damping_matrix(cm.mass, cm.imp_ab, cm.imp_c, cm.imp_dofs, dt)
     bounds = sorted(set(int(s) for s in splits if 0 < s < n_samples)) + [n_samples]
     states, start, row = {}, 0, 0
     w, v = w0, v0
@@ -215,7 +217,7 @@ def _run_fd(cm, dt, n_samples, block, xin, vin, ain, fext, w0, v0, splits, kerne
         rows = kernel(dt, n, block, cm.mass, w, v,
                          np.ascontiguousarray(xin[:, cols]), np.ascontiguousarray(vin[:, cols]),
                          np.ascontiguousarray(ain[:, cols]),
-                         np.ascontiguousarray(fext[:, cols]), *cm.arrays, seg, work)
+                         np.ascontiguousarray(fext[:, cols]), *arrays, imp_G, seg, work)
         if rows and carry.any():
             seg[:rows, n_ch - 3:] += carry
         w = work[0, :n_dof].copy()
