@@ -22,7 +22,7 @@ __all__ = ["BUSHINGS", "bushing_variant", "design_point"]
 BUSHINGS = ("bushing1_y", "bushing1_z", "bushing2_y", "bushing2_z")
 
 
-def bushing_variant(model, K_n_per_m: float, C_ns_per_m: float):
+def bushing_variant(model, K_n_per_m: float, C_ns_per_m: float, implicit_damping: bool = False):
     """The model with every bushing at stiffness K and damping C (per bushing).
 
     Each shaft sits on two bushings acting in parallel, so each radial direction gets 2 K
@@ -36,19 +36,24 @@ def bushing_variant(model, K_n_per_m: float, C_ns_per_m: float):
         Bushing radial stiffness K of one bushing, N/m (1e3 N/mm = 1e6 N/m).
     C_ns_per_m : float
         Bushing radial damping C of one bushing, N s/m (1e3 N s/mm = 1e6 N s/m).
+    implicit_damping : bool
+        Take the bushing dampers with the central velocity in the FD step
+        (``implicit_damping: true``, docs/model-format.md): the step is then set by the
+        stiffnesses, not by the damping rule ``0.25 m / c``.
 
     Returns
     -------
     Model
     """
     for eid in BUSHINGS:
-        model = model.with_params(eid, stiffness=2.0 * float(K_n_per_m), damping=2.0 * float(C_ns_per_m))
+        model = model.with_params(eid, stiffness=2.0 * float(K_n_per_m), damping=2.0 * float(C_ns_per_m),
+                                  implicit_damping=True if implicit_damping else None)
     return model
 
 
 def design_point(K_n_per_m: float, C_ns_per_m: float, t_end_s: float = 5.0,
                  t_stable_s: float = 2.5, output_rate_hz: float = 2000.0,
-                 model_file: str = GEAR_PAIR_MODEL) -> dict:
+                 model_file: str = GEAR_PAIR_MODEL, implicit_damping: bool = False) -> dict:
     """One point of the design study / DOE: simulate and reduce to the table's quantities.
 
     Parameters
@@ -63,6 +68,9 @@ def design_point(K_n_per_m: float, C_ns_per_m: float, t_end_s: float = 5.0,
         Output sample rate, Hz (2000 = the paper's 0.5 ms output step).
     model_file : str
         The model file, repository-relative.
+    implicit_damping : bool
+        Bushing dampers implicit in the FD step (see :func:`bushing_variant`); Table 2's
+        C up to 1e9 N s/mm needs it.
 
     Returns
     -------
@@ -73,7 +81,8 @@ def design_point(K_n_per_m: float, C_ns_per_m: float, t_end_s: float = 5.0,
         ``teeth_lost`` (lag of the wheel behind the kinematic angle at the end, in base
         pitches along the line of action); ``dt_s`` and ``wall_time_sim_s``.
     """
-    model = bushing_variant(load_model(resolve(model_file)), K_n_per_m, C_ns_per_m)
+    model = bushing_variant(load_model(resolve(model_file)), K_n_per_m, C_ns_per_m,
+                            implicit_damping=bool(implicit_damping))
     t0 = time.perf_counter()
     res = simulate(model, float(t_end_s), output_rate_hz=float(output_rate_hz))
     wall = time.perf_counter() - t0
