@@ -430,13 +430,15 @@ class Model:
             Id of an existing coupling.
         **changes
             New values of :class:`Coupling` fields (``ratio_x``, ``ratio`` (1), ``offset``,
-            ``reference`` (SI of the coordinates)).
+            ``reference`` (SI of the coordinates), ``periodic`` (the first term's table
+            repeats over its nodes' span, e.g. an eccentric pinion's ``rb + e cos(theta + phi)``
+            over one revolution)).
         """
         ids = [c.id for c in self.couplings]
         if coupling_id not in ids:
             raise MachdynInputError(f"model '{self.name}' has no coupling '{coupling_id}'",
                                     field="couplings", fix=f"use one of: {', '.join(ids) or 'none'}")
-        allowed = {"ratio_x", "ratio", "offset", "reference"}
+        allowed = {"ratio_x", "ratio", "offset", "reference", "periodic"}
         bad = set(changes) - allowed
         if bad:
             raise MachdynInputError(f"unknown coupling field(s) {sorted(bad)}", field=coupling_id,

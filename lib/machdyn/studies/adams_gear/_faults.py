@@ -13,9 +13,12 @@ in the element library: the contact elements already take a periodic stiffness t
   ``k(theta1) = k_healthy(theta1) [1 - a (1 - cos theta1) / 2]``, with depth ``a`` in [0, 1).
   It is a modelling choice of this study; no misalignment law is in the element library.
 
-Eccentricity changes the line-of-action geometry (``delta += e sin(theta1 + phi)``), not the
-stiffness. It needs a periodic edit of the coupling term (requested from the core,
-``_prompts/requests_gear3.md`` item 4) and is not here yet.
+- **eccentricity** (:func:`with_eccentricity`): an eccentric pinion changes the line-of-action
+  geometry, not the stiffness: the first term of the coupling ``delta`` (master theta1,
+  ratio rb1) becomes ``T(theta1) = rb1 + e cos(theta1 + phi)``, periodic over one pinion
+  revolution, so ``delta`` gains ``e (sin(theta1 + phi) - sin phi)`` exactly at the nodes
+  (the coupling integrates the piecewise-linear ratio exactly; between nodes the error is
+  ``<= e (2 pi / n)^2 / 8``). Edited through ``Model.with_coupling(..., periodic=True)``.
 """
 from __future__ import annotations
 
@@ -24,7 +27,7 @@ import numpy as np
 from machdyn.elements.gear_mesh import iso6336_single_stiffness, tooth_damage_stiffness_table
 from machdyn.errors import MachdynInputError
 
-__all__ = ["mesh_contact_elements", "with_tooth_damage", "with_misalignment"]
+__all__ = ["mesh_contact_elements", "with_tooth_damage", "with_misalignment", "with_eccentricity"]
 
 
 def mesh_contact_elements(model, over: str = "theta1") -> list[str]:
@@ -113,3 +116,44 @@ def with_misalignment(model, depth: float, *, n_per_revolution: int = 23 * 72):
         yk = np.interp(np.mod(xs - x[0], period) + x[0], x, y)
         return xs, yk * (1.0 - depth * (1.0 - np.cos(xs)) / 2.0)
     return _edit_tables(model, make)
+
+
+def with_eccentricity(model, eccentricity_m: float, *, phase_rad: float = 0.0,
+                      coupling: str = "delta", n_per_revolution: int = 23 * 72):
+    """The model with an eccentric pinion: ``delta += e (sin(theta1 + phi) - sin phi)``.
+
+    Parameters
+    ----------
+    model : Model
+        The gear-pair model; the first term of ``coupling`` is the pinion angle with a
+        constant ratio rb1 (m/rad).
+    eccentricity_m : float
+        Eccentricity e of the pinion [m], >= 0.
+    phase_rad : float
+        Angle phi of the eccentricity at theta1 = 0 [rad].
+    coupling : str
+        Id of the line-of-action coupling.
+    n_per_revolution : int
+        Nodes of the ratio table over one revolution.
+
+    Returns
+    -------
+    Model
+
+    Raises
+    ------
+    MachdynInputError
+        A negative eccentricity, or a first term that is not a constant ratio.
+    """
+    if not eccentricity_m >= 0.0:
+        raise MachdynInputError(f"eccentricity {eccentricity_m!r}", field="eccentricity_m",
+                                fix="give the pinion eccentricity e >= 0 in metres")
+    c = next((c for c in model.couplings if c.id == coupling), None)
+    ratio = np.asarray(c.ratio, float) if c is not None else np.array([np.nan, 0.0])
+    if c is None or np.ptp(ratio) != 0.0:
+        raise MachdynInputError(f"coupling '{coupling}' has no constant first term",
+                                field="coupling", fix="use params/models/adams_gear_pair.yaml (delta)")
+    theta = np.linspace(0.0, 2.0 * np.pi, int(n_per_revolution) + 1)
+    t = ratio[0] + float(eccentricity_m) * np.cos(theta + float(phase_rad))
+    t[-1] = t[0]                                   # exactly periodic
+    return model.with_coupling(coupling, ratio_x=theta, ratio=t, periodic=True)
