@@ -50,3 +50,6 @@ adams_gear_fig01_09_normal_spectrum: {rel: 1.0e-6, abs: 1.0e-6}
 # switching amplifies round-off like paper 1's impacts): the simulation default
 adams_gear_table1_design_study: {rel: 0.02, abs: 1.0e-6}
 adams_gear_fig06_08_housing_velocity: {rel: 0.02, abs: 1.0e-6}
+# adams-gear Table 2 DOE: the same gear-pair simulations (bushing dampers implicit); RMS omega2
+# and the GMF change in dB (-120 dB at the fast points): the simulation default
+adams_gear_table2_doe: {rel: 0.02, abs: 1.0e-6}
