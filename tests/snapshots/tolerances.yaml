@@ -53,3 +53,5 @@ adams_gear_fig06_08_housing_velocity: {rel: 0.02, abs: 1.0e-6}
 # adams-gear Table 2 DOE: the same gear-pair simulations (bushing dampers implicit); RMS omega2
 # and the GMF change in dB (-120 dB at the fast points): the simulation default
 adams_gear_table2_doe: {rel: 0.02, abs: 1.0e-6}
+# adams-gear faults: the same gear-pair simulations, TSA + indicator ratios on seeded noise
+adams_gear_faults_tsa: {rel: 0.02, abs: 1.0e-6}
