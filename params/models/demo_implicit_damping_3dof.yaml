@@ -3,8 +3,8 @@ description: >
   machdyn demo (synthetic): three masses whose viscous dampers are taken implicitly in the
   FD step (implicit_damping: true, central velocity): a damper to ground, a damper between
   two dofs and a damper to a moving base (an input), next to an explicit damper. The
-  implicit dampers are heavy (c dt / m ~ 10 at the stiffness-limited step), so the explicit
-  damping rule would need a step ~50x smaller. Checked against the solve_ivp reference and
+  implicit dampers are heavy (c dt / m ~ 3-4 at the stiffness-limited step), so the explicit
+  damping rule would need a step ~20x smaller. Checked against the solve_ivp reference and
   the generic kernel (tests/test_implicit_damping.py, tests/test_specialise.py).
 dofs:
   - {id: x1, kind: translational, mass: {value: 1.0, unit: kg}}
