@@ -9,6 +9,7 @@ from machdyn.elements import (coulomb_step_force, gap_contact_force, gap_penetra
                               hertz_series_force, series_force_deflection_table,
                               squeeze_film_damping, squeeze_gap_damping)
 from machdyn.elements._tables import build_tables, table_integral, table_lookup
+from machdyn.paths import resolve
 
 
 def test_gap_penetration_and_force_follow_eq3_piecewise():
@@ -169,3 +170,55 @@ def test_tabulated_start_gives_the_root_to_round_off(K, kr, n):
         got = hertz_series_force_tabulated(d, K, kr, n, *nodes)
         for g, r in zip(got, ref):
             assert g == pytest.approx(r, rel=4e-15, abs=0.0), (force, j, got, ref)
+
+
+def _paper1_contact_state(cm, e, deflection_m):
+    """Positions/inputs/velocities at which element ``e`` (cam_roller: input x0 -> dof x1)
+    is closed by ``deflection_m`` beyond its half clearance, at rest (no damping force)."""
+    from machdyn.elements import base as B
+    w = cm.w_init.copy()
+    v = np.zeros_like(w)
+    xin, vin = np.zeros(len(cm.model.inputs)), np.zeros(len(cm.model.inputs))
+    assert cm.ea_kind[e] == B.END_INPUT and cm.eb_kind[e] == B.END_DOF
+    w[cm.eb_idx[e]] = 0.5 * cm.el_fp[e, B.FP_GAP] + deflection_m
+    return w, v, xin, vin
+
+
+def test_kernels_solve_the_paper1_hertz_contact_from_its_root_table_to_round_off():
+    # the assembly that both FD kernels inline solves the power-law contact of paper 1's cam
+    # roller from the nearest node of the element's root-node table (built at compile time):
+    # force and tangent against the 50-digit root of d = h + (K/k_r) h^n, from 1 mN to 30 kN
+    from machdyn.elements import base as B
+    from machdyn.elements._tables import ROOT_NODES
+    from machdyn.elements.assembly import assemble_forces
+    from machdyn.models import load_model
+    cm = load_model(resolve("params/models/dalpiaz1992_3dof.yaml")).compile()
+    e = [el.id for el in cm.model.elements].index("cam_roller")
+    ht = cm.el_ip[e, B.IP_HERTZ_TABLE]
+    assert cm.el_ip[e, B.IP_HERTZ] == B.HERTZ_POINT and ht >= 0
+    off, ln, tx, ty, tz, tm = cm.tables
+    assert tm[ht] == ROOT_NODES and ln[ht] > 1000
+    K, kr, n = cm.el_fp[e, B.FP_HERTZ_K], cm.el_fp[e, B.FP_K], cm.el_fp[e, B.FP_HERTZ_N]
+    n_dof, n_el = cm.mass.size, cm.el_type.size
+
+    def contact_force(tables, d):
+        w, v, xin, vin = _paper1_contact_state(cm, e, d)
+        Q, R, F = np.zeros(n_dof), np.zeros(len(xin)), np.zeros(n_el)
+        state, cap = np.zeros(n_el), np.zeros(n_el)
+        assemble_forces(w, v, xin, vin, np.zeros(0), *cm.arrays[:10], *tables, Q, R, F,
+                        state, cap)
+        return -F[e]
+
+    half = 0.5 * cm.el_fp[e, B.FP_GAP]
+    for force in np.concatenate([np.geomspace(1e-3, 3e4, 19), [150.0, 420.0, 999.0]]):
+        d = (force / K) ** (1 / n) + force / kr
+        d_seen = (half + d) - half      # the penetration the kernel computes from w
+        ref = _series_root_50_digits(d_seen, K, kr, n)[0]
+        assert contact_force(cm.tables, d) == pytest.approx(ref, rel=4e-15, abs=0.0), force
+    # the table is what the kernel reads: an inconsistent start pair (h_j^(n-1) off by 1e-6)
+    # moves the force far beyond round-off
+    tz_bad = tz.copy()
+    tz_bad[off[ht]:off[ht] + ln[ht]] *= 1.0 + 1e-6
+    d = (420.0 / K) ** (1 / n) + 420.0 / kr
+    bad = contact_force((off, ln, tx, ty, tz_bad, tm), d)
+    assert abs(bad / _series_root_50_digits((half + d) - half, K, kr, n)[0] - 1) > 1e-12

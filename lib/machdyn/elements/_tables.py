@@ -10,6 +10,11 @@ extrapolated with its end slope (``mode 1``: force-deflection curves) or repeate
 equal end values; a lookup wraps ``x`` into ``[x_first, x_last)`` and the integral adds
 ``Z(x_last)`` per whole period, so a coupling over a shaft that turns many revolutions
 stays exact).
+
+A table of mode 3 (*root nodes*) is not a curve: it is the start table of the power-law
+Hertz solve of a gap contact (:func:`machdyn.elements.hertz.series_root_nodes`: ``tab_x``
+the total deflections ``d_j``, ``tab_y`` the exact contact approaches ``h_j``, ``tab_z``
+their powers ``h_j^(n-1)``), read only by that solve, never by :func:`table_lookup`.
 """
 from __future__ import annotations
 
@@ -17,11 +22,12 @@ import numpy as np
 from numba import njit
 
 __all__ = ["table_lookup", "table_integral", "build_tables", "HELD", "EXTRAPOLATED",
-           "PERIODIC"]
+           "PERIODIC", "ROOT_NODES"]
 
 HELD = 0          #: held constant outside the nodes
 EXTRAPOLATED = 1  #: extrapolated with the end slopes
 PERIODIC = 2      #: one period tabulated, repeated (last x - first x = period)
+ROOT_NODES = 3    #: not a curve: (d_j, h_j, h_j^(n-1)) of a Hertz series solve (tab_z given)
 
 
 @njit(cache=True, _nrt=False)
@@ -120,8 +126,9 @@ def build_tables(tables):
 
     Parameters
     ----------
-    tables : list of (array_like, array_like, int)
-        Node abscissae (strictly increasing), ordinates and extrapolation mode.
+    tables : list of (array_like, array_like, int) or (array_like, array_like, int, array_like)
+        Node abscissae (strictly increasing), ordinates and extrapolation mode; a fourth
+        item is stored as ``tab_z`` instead of the running integral (mode ``ROOT_NODES``).
 
     Returns
     -------
@@ -133,10 +140,13 @@ def build_tables(tables):
         tables = [(np.array([0.0, 1.0]), np.array([0.0, 0.0]), 0)]
     offs, lens, xs, ys, zs, modes = [], [], [], [], [], []
     off = 0
-    for x, y, mode in tables:
+    for x, y, mode, *given_z in tables:
         x = np.asarray(x, float)
         y = np.asarray(y, float)
-        z = np.concatenate([[0.0], np.cumsum(0.5 * (y[1:] + y[:-1]) * np.diff(x))])
+        if given_z:
+            z = np.asarray(given_z[0], float)
+        else:
+            z = np.concatenate([[0.0], np.cumsum(0.5 * (y[1:] + y[:-1]) * np.diff(x))])
         offs.append(off)
         lens.append(x.size)
         xs.append(x)

@@ -16,7 +16,8 @@ from machdyn.elements._tables import table_integral, table_lookup
 from machdyn.elements.friction import coulomb_capacity
 from machdyn.elements.gap import gap_penetration, one_sided_penetration
 from machdyn.elements.belt import belt_force
-from machdyn.elements.hertz import hertz_series_force
+from machdyn.elements.hertz import (hertz_series_force, hertz_series_force_near,
+                                    series_node_index)
 from machdyn.elements.impact import impact_element_force
 from machdyn.elements.nonlinear_spring import polynomial_spring
 from machdyn.elements.springs import damper_power, spring_energy, spring_force
@@ -207,8 +208,10 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
                   tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode, Q, R, F, state):
     """Evaluate one non-friction element and add its force to Q / R (the element physics).
 
-    This is the one place where a spring-damper, a gap contact (linear, power-law Hertz or
-    tabulated Hertz, optional squeeze film), an impact contact (ADAMS IMPACT), a belt (two
+    This is the one place where a spring-damper, a gap contact (linear, power-law Hertz —
+    solved from the nearest node of its root-node table when it has one,
+    :func:`machdyn.elements.hertz.hertz_series_force_near` — or tabulated Hertz, optional
+    squeeze film), an impact contact (ADAMS IMPACT), a belt (two
     spans that can go slack), a nonlinear spring and an external force are evaluated. Its first
     arguments are the element's *structure*: ``typ`` (element type code), ``a_kind`` /
     ``b_kind`` (endpoint kinds), ``k_kind`` (kind of the coordinate of a k(s) table, -1:
@@ -327,8 +330,17 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
         if pen != 0.0:
             sgn = 1.0 if pen > 0.0 else -1.0
             if hertz == B.HERTZ_POINT:
-                fm, kt, en = hertz_series_force(abs(pen), el_fp[e, B.FP_HERTZ_K], k,
-                                                el_fp[e, B.FP_HERTZ_N])
+                ht = el_ip[e, B.IP_HERTZ_TABLE]
+                j = -1
+                if ht >= 0:   # nearest exact root of the element's root-node table
+                    j = series_node_index(abs(pen), tab_x[tab_off[ht]], tab_len[ht])
+                if j >= 0:
+                    fm, kt, en = hertz_series_force_near(
+                        abs(pen), el_fp[e, B.FP_HERTZ_K], k, el_fp[e, B.FP_HERTZ_N],
+                        tab_y[tab_off[ht] + j], tab_z[tab_off[ht] + j])
+                else:
+                    fm, kt, en = hertz_series_force(abs(pen), el_fp[e, B.FP_HERTZ_K], k,
+                                                    el_fp[e, B.FP_HERTZ_N])
             elif hertz == B.HERTZ_TABLE:
                 ht = el_ip[e, B.IP_HERTZ_TABLE]
                 fm, kt = table_lookup(ht, abs(pen), tab_off, tab_len, tab_x, tab_y, tab_mode)

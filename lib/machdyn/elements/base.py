@@ -112,7 +112,8 @@ IP_K_TABLE = 0       #: table id of k(s) or -1
 IP_K_COORD_KIND = 1  #: endpoint kind of the table coordinate s
 IP_K_COORD_IDX = 2   #: index of s
 IP_HERTZ = 3         #: HERTZ_* law
-IP_HERTZ_TABLE = 4   #: table id of F(delta) for HERTZ_TABLE
+IP_HERTZ_TABLE = 4   #: table id of F(delta) for HERTZ_TABLE; for HERTZ_POINT the root-node
+                     #: table (mode ROOT_NODES) the solve starts from, or -1 (from scratch)
 IP_SQUEEZE = 5       #: 1 = squeeze-film damping while the gap is open
 IP_N_TABLE = 6       #: friction: table id of N(s) or -1; external force: signal index
 IP_RATIO_TABLE = 7   #: friction: table id of N/|F_ref|(s) or -1

@@ -27,7 +27,8 @@ from numba import njit
 __all__ = ["hertz_point_force", "hertz_series_force", "hertz_point_coefficient",
            "palmgren_line_deflection", "series_force_deflection_table",
            "series_contact_approach", "series_root_nodes", "series_node_index",
-           "hertz_series_force_near", "hertz_series_force_tabulated", "NODES_PER_OCTAVE"]
+           "hertz_series_force_near", "hertz_series_force_tabulated", "NODES_PER_OCTAVE",
+           "series_root_table_range"]
 
 #: Nodes per octave of the total deflection in a :func:`series_root_nodes` table: node
 #: ``j`` sits at ``d_j = (1/2 + (j mod N)/(2 N)) 2^(e_0 + j div N)`` (``N`` this number),
@@ -181,14 +182,44 @@ def series_root_nodes(coefficient, rib_stiffness, exponent=1.5, d_min_m=1e-13, d
     deflection_m, approach_m, approach_pow : numpy.ndarray
         ``d_j`` [m] (layout: :data:`NODES_PER_OCTAVE`), ``h_j`` [m] and ``h_j^(n-1)``.
     """
-    n_oct = NODES_PER_OCTAVE
-    e0 = math.frexp(float(d_min_m))[1]
-    e1 = math.frexp(float(d_max_m))[1]
-    j = np.arange((e1 - e0 + 1) * n_oct)
-    d = (0.5 + (j % n_oct) / (2.0 * n_oct)) * np.ldexp(1.0, e0 + j // n_oct)
-    h = np.array([series_contact_approach(float(x), float(coefficient), float(rib_stiffness),
-                                          float(exponent))[0] for x in d])
-    return d, h, h ** (float(exponent) - 1.0)
+    key = (float(coefficient), float(rib_stiffness), float(exponent), float(d_min_m),
+           float(d_max_m))
+    hit = _ROOT_NODE_CACHE.get(key)
+    if hit is None:
+        n_oct = NODES_PER_OCTAVE
+        e0 = math.frexp(key[3])[1]
+        e1 = math.frexp(key[4])[1]
+        j = np.arange((e1 - e0 + 1) * n_oct)
+        d = (0.5 + (j % n_oct) / (2.0 * n_oct)) * np.ldexp(1.0, e0 + j // n_oct)
+        h = np.empty_like(d)
+        _fill_series_roots(d, key[0], key[1], key[2], h)
+        hit = (d, h, h ** (key[2] - 1.0))
+        for a in hit:
+            a.setflags(write=False)
+        if len(_ROOT_NODE_CACHE) >= 64:
+            _ROOT_NODE_CACHE.pop(next(iter(_ROOT_NODE_CACHE)))
+        _ROOT_NODE_CACHE[key] = hit
+    return hit
+
+
+#: Tables of :func:`series_root_nodes` by (K, k_r, n, d_min, d_max): a fit recompiles
+#: the same contact hundreds of times; a table is built once (read-only arrays).
+_ROOT_NODE_CACHE: dict = {}
+
+
+@njit(cache=True)
+def _fill_series_roots(deflection, coefficient, rib_stiffness, exponent, out):
+    """``out[j]`` = the contact approach at ``deflection[j]`` (:func:`series_contact_approach`)."""
+    for j in range(deflection.size):
+        out[j] = series_contact_approach(deflection[j], coefficient, rib_stiffness,
+                                         exponent)[0]
+
+
+def series_root_table_range(clearance_m):
+    """Total-deflection range ``(d_min, d_max)`` [m] of the root-node table of a gap
+    contact with this clearance: 1e-13 m (below it the solve from scratch is as cheap)
+    to ``max(1e-2, 100 clearance)`` (beyond any physical contact deflection)."""
+    return 1e-13, max(1e-2, 100.0 * float(clearance_m))
 
 
 @njit(cache=True)

@@ -18,8 +18,9 @@ from typing import Any, Mapping
 import numpy as np
 
 from machdyn.elements import base as B
-from machdyn.elements._tables import EXTRAPOLATED, HELD, PERIODIC, build_tables
-from machdyn.elements.hertz import series_force_deflection_table
+from machdyn.elements._tables import EXTRAPOLATED, HELD, PERIODIC, ROOT_NODES, build_tables
+from machdyn.elements.hertz import (series_force_deflection_table, series_root_nodes,
+                                    series_root_table_range)
 from machdyn.errors import MachdynInputError
 from machdyn.models.laws import Law
 
@@ -634,8 +635,9 @@ class CompiledModel:
         tables: list = []
         table_coords: list = []
 
-        def add_table(x, y, mode):
-            tables.append((np.asarray(x, float), np.asarray(y, float), mode))
+        def add_table(x, y, mode, z=None):
+            tables.append((np.asarray(x, float), np.asarray(y, float), mode)
+                          + (() if z is None else (np.asarray(z, float),)))
             return len(tables) - 1
 
         n_cp = len(model.couplings)
@@ -699,6 +701,13 @@ class CompiledModel:
                         ip[e, B.IP_HERTZ] = B.HERTZ_POINT
                         fp[e, B.FP_HERTZ_K] = float(hz["coefficient"])
                         fp[e, B.FP_HERTZ_N] = float(hz.get("exponent", 1.5))
+                        if ip[e, B.IP_K_TABLE] < 0 and fp[e, B.FP_K] > 0:
+                            # exact roots to start the solve from (no pow per step); a
+                            # value, not structure: built again after any edit of K, k, n
+                            d, h, s = series_root_nodes(
+                                fp[e, B.FP_HERTZ_K], fp[e, B.FP_K], fp[e, B.FP_HERTZ_N],
+                                *series_root_table_range(fp[e, B.FP_GAP]))
+                            ip[e, B.IP_HERTZ_TABLE] = add_table(d, h, ROOT_NODES, s)
                     else:
                         ip[e, B.IP_HERTZ] = B.HERTZ_TABLE
                         rib = fp[e, B.FP_K] if fp[e, B.FP_K] > 0 else np.inf
