@@ -222,3 +222,22 @@ def test_kernels_solve_the_paper1_hertz_contact_from_its_root_table_to_round_off
     d = (420.0 / K) ** (1 / n) + 420.0 / kr
     bad = contact_force((off, ln, tx, ty, tz_bad, tm), d)
     assert abs(bad / _series_root_50_digits((half + d) - half, K, kr, n)[0] - 1) > 1e-12
+
+
+def test_table_segment_is_the_bisection_segment_on_even_and_uneven_grids():
+    # the interpolated first guess of _segment must give exactly the bisection's segment
+    # (x_i <= x < x_{i+1}), so lookups are unchanged to the bit: checked against numpy's
+    # searchsorted at random points, at every node and next to it, outside the range
+    from machdyn.elements._tables import _segment
+    rng = np.random.default_rng(5)
+    grids = [np.linspace(-0.04, 0.04, 41), np.linspace(0.0, 1.0, 2),
+             np.cumsum(rng.uniform(0.01, 1.0, 60)), np.geomspace(1e-6, 1.0, 50),
+             np.concatenate([np.linspace(0, 1, 30), [1.5, 40.0, 41.0]])]
+    for x in grids:
+        pts = np.concatenate([rng.uniform(x[0] - 1, x[-1] + 1, 2000), x, np.nextafter(x, -np.inf),
+                              np.nextafter(x, np.inf)])
+        tab = np.concatenate([[7.0, 8.0], x])      # the table at an offset, as flattened
+        for v in pts:
+            want = int(np.clip(np.searchsorted(x, v, side="right") - 1, 0, x.size - 2))
+            assert _segment(tab, 2, x.size, v) == want, (x.size, v)
+    assert _segment(grids[0], 0, 41, np.nan) == 0

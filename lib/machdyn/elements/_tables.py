@@ -48,11 +48,31 @@ def _wrap(tab_x, off, n, x):
 
 @njit(cache=True, _nrt=False, inline="always")
 def _segment(tab_x, off, n, x):
-    """Index i (0 <= i <= n-2) of the segment [x_i, x_{i+1}] used for x."""
-    if x <= tab_x[off]:
+    """Index i (0 <= i <= n-2) of the segment [x_i, x_{i+1}] used for x.
+
+    Inside the range it is the ``i`` with ``x_i <= x < x_{i+1}``: first guessed by linear
+    interpolation of ``x`` between the end nodes and checked against its neighbours (a
+    table on an even grid, e.g. every stroke table of paper 1, is found in one step), a
+    bisection otherwise; the same ``i`` either way.
+    """
+    x_lo = tab_x[off]
+    x_hi = tab_x[off + n - 1]
+    if x <= x_lo:
         return 0
-    if x >= tab_x[off + n - 1]:
+    if x >= x_hi:
         return n - 2
+    g = int((x - x_lo) / (x_hi - x_lo) * (n - 1))
+    if g > n - 2:
+        g = n - 2
+    elif g < 0:     # not a number: the bisection below (segment 0, as before)
+        g = 0
+    if tab_x[off + g] <= x:
+        if x < tab_x[off + g + 1]:
+            return g
+        if g + 2 <= n - 1 and x < tab_x[off + g + 2]:
+            return g + 1
+    elif g >= 1 and tab_x[off + g - 1] <= x:
+        return g - 1
     lo = 0
     hi = n - 1
     while hi - lo > 1:
