@@ -143,7 +143,28 @@ def _sample_law(law, t0, dt, n):
 
 
 def _sample_inputs_full(cm, t0, dt, n):
-    """Input positions/velocities/accelerations and external forces at ``t0 + k dt``."""
+    """Input positions/velocities/accelerations and external forces at ``t0 + k dt``.
+
+    The stacked arrays are cached as well (key: the laws, ``t0``, ``dt``), so a model
+    family simulated again on the same grid reuses them without any copy; the kernels
+    only read them.
+    """
+    laws = tuple(inp.law for inp in cm.model.inputs) + tuple(cm.ext_laws)
+    key = ("stack",) + tuple(id(law) for law in laws) + (float(t0), float(dt))
+    hit = _INPUT_CACHE.get(key)
+    if hit is not None and hit[1].shape[1] >= n and all(a is b for a, b in zip(hit[0], laws)):
+        _INPUT_CACHE.move_to_end(key)
+        return tuple(arr[:, :n] for arr in hit[1:])
+    out = _stack_inputs(cm, t0, dt, n)
+    _INPUT_CACHE[key] = (laws,) + out
+    _INPUT_CACHE.move_to_end(key)
+    while len(_INPUT_CACHE) > _INPUT_CACHE_SIZE:
+        _INPUT_CACHE.popitem(last=False)
+    return out
+
+
+def _stack_inputs(cm, t0, dt, n):
+    """:func:`_sample_inputs_full` without its cache of the stacked arrays."""
     n_in = len(cm.model.inputs)
     x = np.zeros((n_in, n))
     v = np.zeros((n_in, n))
