@@ -217,3 +217,43 @@ def test_one_kernel_specialisation_for_different_models():
     simulate(m.with_params("cam_contact", clearance_total=120e-6).without_element("slide_friction"),
              0.01)
     assert len(fd_kernel.signatures) == 1
+
+
+def _characteristic_limit(zeta):
+    """Largest Omega dt for which the scheme's characteristic cubic of one mode (stiffness
+    Omega^2, damping 2 zeta Omega, backward-difference velocity) has all roots in |z| <= 1."""
+    xs = np.linspace(0.01, 2.5, 2500)
+    for x in xs:
+        g = zeta * x
+        if np.max(np.abs(np.roots([1.0, -(2.0 - x * x - 3.0 * g), 1.0 - 4.0 * g, g]))) > 1 + 1e-9:
+            return x
+    return np.inf
+
+
+@pytest.mark.parametrize("zeta, limit", [(0.0, 2.0), (0.1, 1.64), (0.3, 1.13), (0.5, 0.83)])
+def test_fd_stability_limit_of_a_damped_mode(zeta, limit):
+    # the real explicit limit of the kernel's scheme for one damped mode: the compiled
+    # kernel (free vibration of the 1-dof demo, base held) decays just below the limit of
+    # the characteristic roots and grows just above it; the paper's rules (0.31 / Omega and
+    # 0.25 / (2 zeta Omega)) lie far inside it. This is what lets paper 1's model use the
+    # whole rule (automatic_step.safety = 1, params/models/dalpiaz1992_3dof.yaml:
+    # zeta = 0.30, Omega dt = 0.26 at its 25 us step).
+    from machdyn.integrators.fd_kernel import channel_count, work_buffer
+    assert _characteristic_limit(zeta) == pytest.approx(limit, abs=0.01)
+    k, m = 1.0e4, 1.0
+    om = np.sqrt(k / m)
+    model = load_model(OSC).with_params("base_spring", damping=2 * zeta * om * m)
+    model = model.with_input("x0", ConstantLaw(0.0))
+    cm = model.compile()
+    rule = min(0.31, 0.25 / (2 * zeta) if zeta > 0 else np.inf)
+    assert rule < 0.35 * limit
+    for x, grows in ((0.97 * limit, False), (1.03 * limit, True)):
+        dt = x / om
+        n = 4000
+        xin, vin = np.zeros((1, n + 1)), np.zeros((1, n + 1))
+        out = np.zeros((n, channel_count(1, 0, 1, 1)))
+        w0 = np.array([1e-3])
+        fd_kernel(dt, n, 1, cm.mass, w0, np.zeros(1), xin, vin, np.zeros_like(xin),
+                  np.zeros((0, n + 1)), *cm.arrays, out, work_buffer(1, 0, 1, 1, 0))
+        grew = not np.all(np.abs(out[-200:, 0]) <= 1.0)   # 1000x the initial 1 mm (or inf/nan)
+        assert grew == grows, (zeta, x, out[-1, 0])

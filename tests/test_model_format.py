@@ -185,3 +185,40 @@ def test_with_input_and_with_coupling_edits_change_the_kinematics():
         m.with_input("x9", law)
     with pytest.raises(MachdynInputError, match="unknown coupling field"):
         m.with_coupling("y2", gain=2.0)
+
+
+def test_automatic_step_safety_sets_the_default_step(tmp_path):
+    # automatic_step.safety: the fraction of the stability limit the default step may use
+    # (1-dof: dt_max = 0.31 / sqrt(k/m) = 3.1 ms; output 100 Hz = 10 ms period)
+    from machdyn.models import stable_time_step
+    from machdyn.models.simulate import SAFETY, step_safety
+    base = load_model(_write(tmp_path, BASE))
+    assert base.step_safety is None and step_safety(base) == SAFETY == 0.8
+    full = load_model(_write(tmp_path, BASE + "automatic_step: {safety: 1.0, source: test}\n"))
+    assert step_safety(full) == 1.0 and step_safety(full.compile()) == 1.0
+    lim = stable_time_step(base)
+    assert lim.dt_max_s == pytest.approx(0.31 / 100.0)
+    # 0.8 x 3.1 ms = 2.48 ms -> 10 ms / 5 = 2 ms; 1.0 x 3.1 ms -> 10 ms / 4 = 2.5 ms
+    assert simulate(base, 0.05, output_rate_hz=100.0).info["dt_s"] == pytest.approx(2e-3)
+    assert simulate(full, 0.05, output_rate_hz=100.0).info["dt_s"] == pytest.approx(2.5e-3)
+    # an edited variant keeps it (the diagnosis' candidates)
+    assert full.with_params("s", stiffness=2e4).step_safety == 1.0
+    for bad in ("1.5", "0", "yes", "'a'"):
+        msg = _err(tmp_path, BASE + f"automatic_step: {{safety: {bad}, source: t}}\n")
+        assert "automatic_step.safety" in msg
+    msg = _err(tmp_path, BASE + "automatic_step: {safety: 1.0}\n")
+    assert "source" in msg
+
+
+def test_paper1_model_uses_the_whole_stability_rule():
+    # params/models/dalpiaz1992_3dof.yaml: automatic_step.safety = 1 -> 25 us at 20 kHz
+    # (0.8 would give 16.7 us); the bench's truth mechanism keeps the default 0.8
+    from machdyn.models import stable_time_step
+    from machdyn.studies import truth_model
+    m = load_model(ROOT / "params" / "models" / "dalpiaz1992_3dof.yaml")
+    assert m.step_safety == 1.0
+    lim = stable_time_step(m)
+    assert 25e-6 < lim.dt_max_s < 50e-6
+    from machdyn.integrators.decimation import auto_time_step
+    assert auto_time_step(lim.dt_max_s, 20000.0, m.step_safety) == pytest.approx(25e-6)
+    assert truth_model().step_safety is None
