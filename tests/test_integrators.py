@@ -235,9 +235,9 @@ def test_fd_stability_limit_of_a_damped_mode(zeta, limit):
     # the real explicit limit of the kernel's scheme for one damped mode: the compiled
     # kernel (free vibration of the 1-dof demo, base held) decays just below the limit of
     # the characteristic roots and grows just above it; the paper's rules (0.31 / Omega and
-    # 0.25 / (2 zeta Omega)) lie far inside it. This is what lets paper 1's model use the
-    # whole rule (automatic_step.safety = 1, params/models/dalpiaz1992_3dof.yaml:
-    # zeta = 0.30, Omega dt = 0.26 at its 25 us step).
+    # 0.25 / (2 zeta Omega)) lie far inside it (paper 1's model: zeta = 0.30 for its top mode,
+    # Omega dt = 0.17 at the automatic 16.7 us step, the scheme's limit 1.13): its step is
+    # set by accuracy, not stability (benchmarks/README.md).
     from machdyn.integrators.fd_kernel import channel_count, work_buffer
     assert _characteristic_limit(zeta) == pytest.approx(limit, abs=0.01)
     k, m = 1.0e4, 1.0

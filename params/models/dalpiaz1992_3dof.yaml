@@ -12,21 +12,6 @@ notes: >
   cam-roller contact (Palmgren) and the minimum film thickness of the squeeze film are
   the model core's choices (marked 'model core' below): the paper gives neither.
 values: [../dalpiaz1992_table1.yaml, ../dalpiaz1992_model_adjustments.yaml]
-automatic_step:
-  safety: 1.0
-  source: >
-    model core (issue 10), not the paper: the automatic step may use the whole of the
-    paper's stability rule dt < 0.31/Omega_max (Sec. 3.1) instead of 0.8 of it. The rule is
-    far inside the scheme's real limit here: Omega_max = 10 256 rad/s (gaps closed, Hertz
-    contact rigid, over the stroke) and C = q K with q = 58 us give the top mode a damping
-    ratio q Omega_max / 2 = 0.30, for which the scheme (backward-difference velocity,
-    central-difference acceleration) is stable up to Omega dt = 1.13 (roots of its
-    characteristic cubic; 2.0 undamped), i.e. 110 us, against the rule's 30.2 us. At a
-    20 kHz output the step becomes 25 us (Omega dt = 0.26) instead of 16.7 us, at 12.8 kHz
-    26.0 us instead of 19.5 us, and is as accurate against the solve_ivp reference (LSODA,
-    rtol 1e-10, two revolutions at 500 rpm, 20 kHz output): max|d y3''| / max|y3''| 3.5 %
-    (16.7 us: 3.2 %), RMS error / RMS 0.36 % (16.7 us: 0.46 %). benchmarks/README.md
-    gives the commands and the paper-1 numbers that moved.
 derive: machdyn.models.reduction:reduce_dalpiaz1992
 dofs:
   - id: x1

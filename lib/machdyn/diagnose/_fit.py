@@ -57,7 +57,7 @@ from scipy.optimize import least_squares
 from machdyn.errors import MachdynInputError
 from machdyn.integrators.decimation import auto_time_step
 from machdyn.integrators.stability import stable_time_step
-from machdyn.models.simulate import SimulationState, simulate, step_safety
+from machdyn.models.simulate import SAFETY, SimulationState, simulate
 from machdyn.units import dimension_of
 
 from ._align import _resample_cycle, _shift_cycles, refine_offset
@@ -384,8 +384,7 @@ class CyclePredictor:
         """(dt, StabilityLimit) stable for every model of ``models`` (the smallest limit)."""
         lims = [stable_time_step(m) for m in models]
         lim = min(lims, key=lambda x: x.dt_max_s)
-        safety = min(step_safety(m) for m in models)
-        return auto_time_step(lim.dt_max_s, self.output_rate_hz, safety), lim
+        return auto_time_step(lim.dt_max_s, self.output_rate_hz, SAFETY), lim
 
     def _simulate(self, model, n_cycles, dt_s, stability):
         return simulate(model, n_cycles / self.cycle_frequency_hz + 24.0 / self.output_rate_hz,
@@ -728,7 +727,7 @@ def _stable_bounds(hyp, model, where, params, free, predictor):
     def step(*vals_list):
         lims = [lim for lim in (lim_of(v) for v in (None,) + vals_list) if lim is not None]
         lim = min(lims, key=lambda x: x.dt_max_s)
-        return auto_time_step(lim.dt_max_s, predictor.output_rate_hz, step_safety(model)), lim
+        return auto_time_step(lim.dt_max_s, predictor.output_rate_hz, SAFETY), lim
 
     dt_base, _ = step()
     params = list(params)

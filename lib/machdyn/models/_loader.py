@@ -20,8 +20,7 @@ from machdyn.units import si_unit, to_si
 __all__ = ["load_model"]
 
 _TOP_REQUIRED = ("model", "dofs")
-_TOP_OPTIONAL = ("description", "values", "derive", "inputs", "couplings", "elements", "notes",
-                 "automatic_step")
+_TOP_OPTIONAL = ("description", "values", "derive", "inputs", "couplings", "elements", "notes")
 _KINDS = ("translational", "rotational")
 _POS_DIM = {"translational": "length", "rotational": "angle"}
 _VEL_DIM = {"translational": "velocity", "rotational": "angular_velocity"}
@@ -695,23 +694,6 @@ def load_model(path) -> Model:
     elements = [_element(ctx, e, i, parts, all_ids)
                 for i, e in enumerate(doc.get("elements") or [])]
     model = Model(str(doc["model"]), tuple(dofs), tuple(inputs), tuple(couplings),
-                  tuple(elements), path, str(doc.get("description", "")),
-                  _step_safety(ctx, doc.get("automatic_step")))
+                  tuple(elements), path, str(doc.get("description", "")))
     model.validate()
     return model
-
-
-def _step_safety(ctx, node):
-    """``automatic_step: {safety: s, source: ...}``: the fraction 0 < s <= 1 of the
-    stability limit the automatic time step may use (None if not given)."""
-    if node is None:
-        return None
-    _check_keys(ctx, node, ("safety", "source"), ("notes",), "automatic_step",
-                "automatic step")
-    s = node["safety"]
-    if isinstance(s, bool) or not isinstance(s, (int, float)) or not 0.0 < float(s) <= 1.0:
-        raise ctx.err(f"automatic_step.safety must be a number in (0, 1], got {s!r}",
-                      "automatic_step.safety",
-                      "give the fraction of the stability limit, e.g. 0.8 (the default), "
-                      "or drop automatic_step")
-    return float(s)

@@ -302,10 +302,6 @@ class Model:
     source : Path or None
         File it was loaded from (named in error messages).
     description : str
-    step_safety : float or None
-        Fraction of the stability limit (:func:`machdyn.integrators.stable_time_step`)
-        the automatic time step may use (model file: ``automatic_step: {safety: ...}``);
-        None: :data:`machdyn.models.simulate.SAFETY`.
     """
 
     name: str
@@ -315,7 +311,6 @@ class Model:
     elements: tuple = ()
     source: Path | None = None
     description: str = ""
-    step_safety: float | None = None
 
     # ------------------------------------------------------------------ queries
     @property

@@ -25,17 +25,9 @@ from machdyn.integrators.reference import integrate_reference
 from machdyn.integrators.stability import stable_time_step
 from machdyn.models.result import SimulationResult
 
-__all__ = ["simulate", "SAFETY", "SimulationState", "step_safety"]
+__all__ = ["simulate", "SAFETY", "SimulationState"]
 
 SAFETY = 0.8  #: automatic dt = SAFETY x the largest stable step (then rounded to the output grid)
-
-
-def step_safety(model) -> float:
-    """The fraction of the stability limit the automatic step of ``model`` (Model or
-    CompiledModel) uses: its model file's ``automatic_step.safety``, else :data:`SAFETY`."""
-    m = model.model if hasattr(model, "w_init") else model
-    s = getattr(m, "step_safety", None)
-    return SAFETY if s is None else float(s)
 
 
 @dataclass(frozen=True, eq=False)
@@ -271,9 +263,8 @@ def simulate(model, t_end_s, *, dt_s=None, output_rate_hz=None, method="fd",
         End time [s].
     dt_s : float, optional
         Integration step [s] (``method="fd"``) or sampling step of the reference solution.
-        Default: :func:`step_safety` (``SAFETY`` unless the model file sets
-        ``automatic_step.safety``) x the stability limit, rounded down so that the output
-        period is an integer number of steps. A step above the limit is refused.
+        Default: ``SAFETY`` x the stability limit, rounded down so that the output period
+        is an integer number of steps. A step above the limit is refused.
     output_rate_hz : float, optional
         Output sample rate [Hz]; default every step. Decimation: block average then FIR
         (:mod:`machdyn.integrators.decimation`).
@@ -328,7 +319,7 @@ def simulate(model, t_end_s, *, dt_s=None, output_rate_hz=None, method="fd",
         if not np.isfinite(lim.dt_max_s):
             raise MachdynInputError("the model has no stiffness or damping that bounds dt",
                                     file=src, field="dt_s", fix="give dt_s explicitly")
-        dt = auto_time_step(lim.dt_max_s, output_rate_hz, step_safety(cm))
+        dt = auto_time_step(lim.dt_max_s, output_rate_hz, SAFETY)
     else:
         dt = float(dt_s)
         if method == "fd" and dt > lim.dt_max_s:

@@ -206,9 +206,7 @@ def truth_model(condition: str = "sound", *, speed_rpm: float = 500.0, seed: int
                    Element("tip_mount", "spring_damper", "y3", "member_tip",
                            {"stiffness": tr["tip_stiffness"],
                             "damping_q": tr["tip_damping_q"]}))
-    # the paper model's automatic_step.safety rests on the 3-dof model's stability and
-    # accuracy (params/models/dalpiaz1992_3dof.yaml); the bench's 5-dof truth keeps the default
-    return dataclasses.replace(m, name="dalpiaz1992_truth", step_safety=None,
+    return dataclasses.replace(m, name="dalpiaz1992_truth",
                                description="virtual-bench truth mechanism (SYNTHETIC): "
                                            "paper 3-dof model + " + TRUTH_FILE)
 
