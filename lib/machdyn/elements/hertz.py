@@ -268,7 +268,7 @@ def hertz_series_force_near(deflection, coefficient, rib_stiffness, exponent, h0
     a = coefficient / k
     p = n - 1.0
     b2 = 0.5 * n * p
-    b3 = b2 * (n - 2.0) / 3.0
+    b3 = b2 * (n - 2.0) * (1.0 / 3.0)   # products by constant reciprocals: no division chain
     h = h0
     s = s0
     q = a * s
@@ -280,13 +280,13 @@ def hertz_series_force_near(deflection, coefficient, rib_stiffness, exponent, h0
         return hertz_series_force(deflection, coefficient, rib_stiffness, exponent)
     h = h + h * z
     c1 = p                               # C(n-1, j), j = 1 ... 8
-    c2 = c1 * (p - 1.0) / 2.0
-    c3 = c2 * (p - 2.0) / 3.0
-    c4 = c3 * (p - 3.0) / 4.0
-    c5 = c4 * (p - 4.0) / 5.0
-    c6 = c5 * (p - 5.0) / 6.0
-    c7 = c6 * (p - 6.0) / 7.0
-    c8 = c7 * (p - 7.0) / 8.0
+    c2 = c1 * (p - 1.0) * 0.5
+    c3 = c2 * (p - 2.0) * (1.0 / 3.0)
+    c4 = c3 * (p - 3.0) * 0.25
+    c5 = c4 * (p - 4.0) * 0.2
+    c6 = c5 * (p - 5.0) * (1.0 / 6.0)
+    c7 = c6 * (p - 6.0) * (1.0 / 7.0)
+    c8 = c7 * (p - 7.0) * 0.125
     s = s * (1.0 + z * (c1 + z * (c2 + z * (c3 + z * (c4 + z * (c5 + z * (c6 + z * (
         c7 + z * c8))))))))
     q = a * s
