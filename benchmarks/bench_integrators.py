@@ -96,14 +96,17 @@ def main(argv=None, out=print):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--smoke", action="store_true",
                     help="tiny sizes, no compile subprocesses (CI smoke test)")
+    ap.add_argument("--no-compile", action="store_true",
+                    help="skip the cold-compile subprocesses (minutes on a loaded machine)")
     args = ap.parse_args([] if argv is None else argv)
     smoke = args.smoke
     from handwritten_dalpiaz1992 import hertz_nodes, run_handwritten
 
     from machdyn.integrators.fd_kernel import channel_count, fd_kernel, work_buffer
     from machdyn.integrators.specialise import max_kernel_signatures, specialised_kernel
+    from machdyn.integrators.decimation import auto_time_step, decimation_plan
     from machdyn.models import load_model, simulate, stable_time_step
-    from machdyn.models.simulate import _sample_inputs
+    from machdyn.models.simulate import SAFETY, _sample_inputs
 
     rows = []
     model = load_model(MODEL)
@@ -111,9 +114,10 @@ def main(argv=None, out=print):
     lim = stable_time_step(cm)
     t_run = 0.006 if smoke else 10 * REV_S
     # 1. per step: specialised vs hand-written (and generic), same dt, same output rate
-    dt = 1.0 / (FS_OUT * 3)            # simulate()'s automatic step at 20 kHz output
+    dt = auto_time_step(lim.dt_max_s, FS_OUT, SAFETY)   # simulate()'s automatic step
     n = int(round(t_run / dt)) + 1
-    block = 3
+    block, fir = decimation_plan(dt, FS_OUT)
+    block *= fir
     xin, vin, _ = _sample_inputs(cm, 0.0, dt, n + 1)
     fext = np.zeros((0, n + 1))
     nch = channel_count(cm.mass.size, cm.n_couplings, cm.el_type.size, 1)
@@ -132,7 +136,8 @@ def main(argv=None, out=print):
         return buf
 
     reps = 2 if smoke else 5
-    t_hand, o_hand = _timed(hand_run, reps)
+    nodes = hertz_nodes(cm)     # the yardstick solves the Hertz contact as the library does
+    t_hand, o_hand = _timed(lambda: hand_run(nodes), reps)
     t_spec, o_spec = _timed(lambda: kernel_run(spec), reps)
     t_gen, o_gen = _timed(lambda: kernel_run(fd_kernel), reps)
     scale = np.max(np.abs(o_gen), axis=0)
@@ -142,19 +147,20 @@ def main(argv=None, out=print):
     if not (agree < 1e-9 and agree_gen == 0.0):
         raise RuntimeError(f"kernels disagree: hand-written vs specialised {agree:.3g}, "
                            f"specialised vs generic {agree_gen:.3g} (max rel, all channels)")
+    steps_rev = REV_S / dt
     rows.append(("per step: specialised kernel / hand-written numba kernel (<= 1.5)",
                  t_spec / t_hand, f"{t_spec / n * 1e9:.0f} vs {t_hand / n * 1e9:.0f} ns/step, "
-                 f"{n} steps; outputs agree to {agree:.1g} (all 28 channels)"))
+                 f"{n} steps of {dt * 1e6:.1f} us (the automatic step); outputs agree to "
+                 f"{agree:.1g} (all 28 channels)"))
     rows.append(("per step: generic kernel / hand-written numba kernel", t_gen / t_hand,
                  f"{t_gen / n * 1e9:.0f} ns/step; specialised == generic bit for bit"))
-    # what the Hertz solve from a root-node table (machdyn.elements.hertz, not yet wired
-    # into the library kernels) would save: the hand-written kernel with it
-    nodes = hertz_nodes(cm)
-    t_tab, o_tab = _timed(lambda: hand_run(nodes), reps)
-    agree_tab = float(np.max(np.abs(o_hand - o_tab) / scale))
-    rows.append(("per step: hand-written, Hertz from a root-node table / hand-written",
-                 t_tab / t_hand, f"{t_tab / n * 1e9:.0f} ns/step, {t_tab / n * 7200 * 1e3:.2f} "
-                 f"ms/rev; outputs agree to {agree_tab:.1g} (round-off, grown by the contacts)"))
+    # what the Hertz solve from the root-node table saves: the hand-written kernel without it
+    t_scr, o_scr = _timed(hand_run, reps)
+    agree_scr = float(np.max(np.abs(o_hand - o_scr) / scale))
+    rows.append(("per step: hand-written, Hertz from the root-node table / from scratch",
+                 t_hand / t_scr, f"{t_scr / n * 1e9:.0f} ns/step from scratch, "
+                 f"{t_hand / n * steps_rev * 1e3:.2f} vs {t_scr / n * steps_rev * 1e3:.2f} "
+                 f"ms/rev; outputs agree to {agree_scr:.1g} (round-off, grown by the contacts)"))
 
     # 2. simulate() end to end per revolution
     def sim_run(kernel):
@@ -174,7 +180,7 @@ def main(argv=None, out=print):
                  f"{t_e2e / n_rev * 1e3:.2f} ms/rev (y3'' read, inputs cached; first call, "
                  f"inputs sampled {t_first / n_rev * 1e3:.2f}; every history + DataFrame "
                  f"{t_all / n_rev * 1e3:.2f}; generic kernel {t_e2e_gen / n_rev * 1e3:.2f}; "
-                 f"hand-written kernel alone {t_hand / n * 7200 * 1e3:.2f} ms/rev)"))
+                 f"hand-written kernel alone {t_hand / n * steps_rev * 1e3:.2f} ms/rev)"))
     rows.append(("simulate() per revolution, CPU time of this process / 1 ms target",
                  cpu[0] / n_rev / 1e-3,
                  f"{cpu[0] / n_rev * 1e3:.2f} ms/rev (the row above without the time spent "
@@ -222,7 +228,7 @@ def main(argv=None, out=print):
                      f"{t_tight:.1f} s"))
 
     # 4. cold compile and cache load, in new processes
-    if not smoke:
+    if not (smoke or args.no_compile):
         with tempfile.TemporaryDirectory() as kc, tempfile.TemporaryDirectory() as nc:
             imp, cold = _subprocess_first_run("specialised", kc, nc)
             imp2, warm = _subprocess_first_run("auto", kc, nc, expect="specialised")

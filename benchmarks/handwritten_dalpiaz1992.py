@@ -284,10 +284,17 @@ def handwritten_kernel(dt, n_samples, block, mass, w_init, v_init, in_x, in_v, f
 
 
 def hertz_nodes(cm):
-    """The :func:`series_root_nodes` table of ``cm``'s cam-roller contact (1 pm - 1 mm)."""
+    """The :func:`series_root_nodes` table of ``cm``'s cam-roller contact: the one the
+    library kernels use (``el_ip[0, IP_HERTZ_TABLE]``), or built here if it has none."""
     fp = cm.el_fp
-    return series_root_nodes(fp[0, B.FP_HERTZ_K], fp[0, B.FP_K], fp[0, B.FP_HERTZ_N],
-                             d_min_m=1e-12, d_max_m=1e-3)
+    ht = int(cm.el_ip[0, B.IP_HERTZ_TABLE])
+    if ht < 0:
+        return series_root_nodes(fp[0, B.FP_HERTZ_K], fp[0, B.FP_K], fp[0, B.FP_HERTZ_N],
+                                 d_min_m=1e-12, d_max_m=1e-3)
+    off, ln, tx, ty, tz, _ = cm.tables
+    sl = slice(int(off[ht]), int(off[ht] + ln[ht]))
+    return (np.ascontiguousarray(tx[sl]), np.ascontiguousarray(ty[sl]),
+            np.ascontiguousarray(tz[sl]))
 
 
 def run_handwritten(cm, dt, n_samples, block, in_x, in_v, out, w0=None, v0=None,
