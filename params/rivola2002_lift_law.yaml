@@ -60,19 +60,43 @@ values:
       phase between the impacts the text places at ~165 and ~255 deg bounds it; a longer
       rise would move the changes of sign away from those impacts
   return_duration:
-    value: 70.0
+    value: 85.571
     unit: deg
     description: "duration of the main return"
-    source: "reconstructed - equal to rise_duration: with the same positive_fraction the acceleration is continuous over the nose of the lift"
+    source: >-
+      reconstructed - set by return_positive_fraction and the continuity of the acceleration
+      over the nose: the rise ends at its negative extreme -A(u1) k(u1) h / beta^2 (k =
+      u1/(1-u1)), the mirrored return starts at -A(u1r) k(u1r) h / beta_r^2, equal for
+      beta_r = 70 deg x sqrt(A(0.5) k(0.5) / (A(0.3) k(0.3))) = 85.571 deg (checked in
+      tests/test_desmodromic.py). Was 70 deg (symmetric law) before valve3: see
+      return_positive_fraction
   positive_fraction:
     value: 0.30
     unit: "1"
-    description: "share of the main rise (and, mirrored, of the main return) in positive acceleration"
+    description: "share of the main rise in positive acceleration"
     source: >-
       reconstructed - valve lift laws have a short positive and a long negative phase; the
       main law is the jerk-continuous asymmetric cycloidal law
       (machdyn.kinematics.asymmetric_cycloidal_law); 0.30 gives a negative/positive peak
       ratio of 0.43 and puts the changes of sign (where the
-      valve passes from one cam to the other) at 154 and 252 deg, a few degrees before the
-      rocker impacts the text places at about 165 and 255 deg (the valve crosses the
-      backlash first)
+      valve passes from one cam to the other) at 154 deg on the rise, 7 deg before the
+      negative-rocker pick-up of the 12-dof model at 161 deg (the text: an impact at about
+      165 deg; the valve crosses the backlash first)
+  return_positive_fraction:
+    value: 0.50
+    unit: "1"
+    description: "share of the main return in positive acceleration (the closing deceleration, mirrored to the end of the return)"
+    source: >-
+      reconstructed - placed by the positive-rocker pick-up on the return, which the text
+      puts at about 255 deg (row 5c, reading B: '55' = 255). The 12-dof model picks the valve
+      up 9-11 deg AFTER the change of sign of the acceleration, not 'a few degrees' (the
+      cycloidal pulse opens the relative displacement as t^4 and the valve must cross the
+      0.17 mm positive play delta4 + delta4' from the top of its band): with the symmetric
+      law (u1r = 0.30, sign change at 252 deg) the pick-up came at 261-262 deg, half of the
+      closing deceleration was lost and the head hit the seat at 264.4 deg at 8.0 m/s
+      (valve3, 5 revolutions at 6500 rpm). 0.50 puts the sign change at 245.7 deg and the
+      pick-up at 256 deg (model, 6500 rpm); the head then seats at 271.6 deg at 2.8 m/s.
+      Scan (same run): u1r 0.40 -> sign change 249, seat 267.0 deg at 4.9 m/s; 0.60 ->
+      sign change 242, the valve stays off the seat until 321 deg. Fixed on the 255 deg
+      pick-up, not on the seat angle of Fig. 7 (whose row stays 'calibrated': the event was
+      placed with the seat reading too)

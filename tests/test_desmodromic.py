@@ -125,7 +125,7 @@ def test_transmission_ratio_and_slope_agree_with_finite_differences(pair):
     jerk_scale = 1.0                                   # m/rad^3: max |d3x/dtheta3| ~ 0.5
     np.testing.assert_allclose((t_p - t_m) / (2 * h), dtau, atol=jerk_scale * h)
     # the slope is continuous (the acceleration has no step): no jump over the joins
-    joins = np.radians([113, 133, 203, 273, 293])
+    joins = np.radians([113, 133, 203, 203 + 85.571, 308.571])
     _, _, lo = pair.positive.evaluate(joins - 1e-9)
     _, _, hi = pair.positive.evaluate(joins + 1e-9)
     np.testing.assert_allclose(lo, hi, atol=1e-6)
@@ -228,9 +228,26 @@ def test_reaction_torque_does_the_work_of_the_contact_force(pair):
 
 def test_handover_angles(pair):
     ch = pair.positive.acceleration_sign_changes_deg()
-    # ramps (113-133, 273-293) change sign at their middles and ends; the main law at
-    # 133 + 0.3 x 70 = 154 and 273 - 21 = 252 deg
-    np.testing.assert_allclose(ch, [123, 133, 154, 252, 273, 283], atol=0.01)
+    # ramps (113-133, 288.6-308.6) change sign at their middles and ends; the main law at
+    # 133 + 0.3 x 70 = 154 (rise) and 203 + 0.5 x 85.571 = 245.8 deg (return, u1r = 0.5)
+    end = 203 + 85.571
+    np.testing.assert_allclose(ch, [123, 133, 154, 203 + 0.5 * 85.571, end, end + 10],
+                               atol=0.01)
+
+
+def test_return_duration_keeps_the_nose_acceleration_continuous():
+    # the rise (u1, beta) ends at -A(u1) k(u1) h / beta^2, the mirrored return (u1r, beta_r)
+    # starts at -A(u1r) k(u1r) h / beta_r^2: the lift-law file's return_duration must make
+    # them equal (no acceleration step at the nose), with A from the closed form
+    law = load_rivola2002_lift_law()
+    u1, u1r = law["positive_fraction"], law["return_positive_fraction"]
+
+    def nose(u, beta):
+        return _closed_form_cycloidal_amplitude(u) * u / (1 - u) / beta ** 2
+
+    assert nose(u1r, law["return_duration"]) == pytest.approx(
+        nose(u1, law["rise_duration"]), rel=1e-4)
+    assert u1r != u1                     # the return really is asymmetric (valve3)
 
 
 def test_ratio_table_for_the_kernel_reproduces_the_lift(pair):

@@ -156,7 +156,7 @@ def test_fig8_path_vibrometer_velocity_to_impact_angles(fig8_record):
 def test_fig8_path_on_the_raw_acceleration_rejects_the_cam_law_pulses(fig8_record):
     # the same record mapped raw (rigid law included): the ends of the 35 km/s^2 rigid
     # acceleration pulses lift the rows up to ~5 kHz (two thirds of the band, a quarter of
-    # its upper half) near 135 and 271 deg of every revolution. The broadband test (half
+    # its upper half) near 135 and 307 deg of every revolution. The broadband test (half
     # of the upper half) keeps exactly the four impacts; without it the cam-law pulses
     # pass for impacts
     acc, _, fs, f_rev = fig8_record
@@ -169,4 +169,6 @@ def test_fig8_path_on_the_raw_acceleration_rejects_the_cam_law_pulses(fig8_recor
     extra = sorted(i.angle_deg % 360 for i in loose if all(abs(i.angle_deg - 360 - a) > 3
                                                            for a in impacts))
     assert len(extra) >= 2                                # the rigid-pulse ends
-    assert all(125 < a < 140 or 265 < a < 280 for a in extra)
+    # at the opening ramp / rise join (133 deg) and on the closing ramp (288.6-308.6 deg
+    # since the asymmetric return of valve3; 265-280 before): measured 135.1 and 306.6
+    assert all(125 < a < 140 or 285 < a < 310 for a in extra)

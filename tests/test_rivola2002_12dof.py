@@ -162,3 +162,42 @@ def test_fd_matches_solve_ivp_on_a_short_window():
         a = np.interp(t, fd.time_s, fd.coordinate(cid, what))
         b = np.interp(t, ref.time_s, ref.coordinate(cid, what))
         assert np.max(np.abs(a - b)) < tol * np.max(np.abs(b)), (cid, what)
+
+
+def test_closure_at_6500_rpm_is_periodic_and_on_time():
+    # issue 11 / valve3: 5 revolutions at 6500 rpm (both valves), revolutions 3 and 4.
+    # The positive rocker picks the valve up on the return at ~255 deg (row 5c reading B:
+    # '55' = 255), the head seats at ~275 deg (row 5a: 'about 75' = 275; tolerance of the
+    # Fig. 7 row, 5 deg) at a moderate speed, and the run is periodic from revolution 3 on.
+    # Before the asymmetric return of valve3 (u1r = 0.30): pick-up 262, seat 264.4 deg at
+    # 8.0 m/s -> this test fails (checked).
+    period = 60.0 / 6500.0
+    r = simulate(rivola2002_12dof(6500.0), 5 * period, output_rate_hz=200000)
+    t = r.time_s
+    seat_deg, x5_rev = [], []
+    for k in (3, 4):
+        sel = (t >= k * period) & (t < (k + 1) * period)
+        ang = 360.0 * (t[sel] - k * period) / period
+        x5 = r.coordinate("x5")[sel]
+        v5 = r.coordinate("x5", "velocity")[sel]
+        f4 = r.force("joint4")[sel]
+        closed = r.state("seat")[sel] != 0
+        top = int(np.argmax(x5))
+        i0 = top + int(np.flatnonzero(closed[top:])[0])
+        seat_deg.append(ang[i0])
+        x5_rev.append(x5)
+        # pick-up: where the joint-4 force rises through 100 N on its way to the first 1 kN
+        # after the nose (203 deg; a light touch at ~235 deg precedes it while the valve
+        # crosses its band)
+        i1 = int(np.flatnonzero((ang > 203) & (f4 > 1000.0))[0])
+        i_on = int(np.flatnonzero(f4[:i1] <= 100.0)[-1]) + 1
+        assert 250.0 < ang[i_on] < 260.0, ang[i_on]
+        assert abs(ang[i0] - 275.0) <= 5.0, ang[i0]
+        assert abs(v5[i0]) < 3.5, v5[i0]                  # was 8 m/s
+        # the contact starts where the head reaches the seat (within one sample's travel)
+        assert abs(x5[i0]) <= abs(v5[i0]) / 200000 + 1e-6
+        dwell = (ang > 20) & (ang < 100)
+        assert np.max(np.abs(f4[dwell])) < 1.0           # the dwell is quiet again
+    n = min(map(len, x5_rev))
+    assert abs(seat_deg[0] - seat_deg[1]) < 0.2
+    assert np.max(np.abs(x5_rev[0][:n] - x5_rev[1][:n])) < 20e-6   # 6 um measured

@@ -36,7 +36,8 @@ RIVOLA2002_BENCH_FILE = "params/rivola2002_bench.yaml"
 _LIFT_LAW_SYMBOLS = {"opening_ramp_start": "angle", "ramp_duration": "angle",
                      "ramp_height": "length", "main_lift": "length",
                      "rise_duration": "angle", "return_duration": "angle",
-                     "positive_fraction": "dimensionless"}
+                     "positive_fraction": "dimensionless",
+                     "return_positive_fraction": "dimensionless"}
 
 #: Tabulated rocker stiffnesses of Table 1 (FEM positions): symbol -> what it is.
 ROCKER_STIFFNESS_SYMBOLS = {
@@ -66,7 +67,9 @@ def rivola2002_lift_segments(law: ParamTable) -> list[dict]:
     """Lift segments of the positive cam from the lift-law table.
 
     Opening ramp (4-5-6-7 polynomial, +ramp_height), main rise (asymmetric cycloidal,
-    +main_lift), main return (the mirrored law, -main_lift), closing ramp (4-5-6-7,
+    +main_lift, ``positive_fraction``), main return (the mirrored law, -main_lift, its own
+    ``return_positive_fraction`` over ``return_duration``, the file keeping the acceleration
+    continuous over the nose), closing ramp (4-5-6-7,
     -ramp_height), contiguous from ``opening_ramp_start``: acceleration and jerk are
     continuous over the whole revolution (no jerk step to ring the valve train or to
     show on the wavelet map like an impact).
@@ -83,6 +86,7 @@ def rivola2002_lift_segments(law: ParamTable) -> list[dict]:
     rise = law["rise_duration"] * deg
     ret = law["return_duration"] * deg
     h_r, h, u1 = law["ramp_height"], law["main_lift"], law["positive_fraction"]
+    u1r = law["return_positive_fraction"]
     t1, t2, t3 = t0 + ramp, t0 + ramp + rise, t0 + ramp + rise + ret
     t4 = t3 + ramp
     if t4 > 360.0:
@@ -94,7 +98,7 @@ def rivola2002_lift_segments(law: ParamTable) -> list[dict]:
         {"start_deg": t1, "end_deg": t2, "law": "asymmetric_cycloidal", "stroke_m": h,
          "positive_fraction": u1},
         {"start_deg": t2, "end_deg": t3, "law": "asymmetric_cycloidal", "stroke_m": -h,
-         "positive_fraction": u1, "mirrored": True},
+         "positive_fraction": u1r, "mirrored": True},
         {"start_deg": t3, "end_deg": t4, "law": "polynomial_4567", "stroke_m": -h_r},
     ]
 
