@@ -8,5 +8,8 @@ parameters:            # injected by papermill
   output_dir: figures/rivola2002_fig12_increased_backlash
   speed_rpm: 6500.0
   n_revolutions: 5
-  paper_rise_percent: 10.0             # 'about x %' (row 4a: 10, 20, 30, 40 or 100): the smallest reading
-  rise_tolerance_rel: 0.5
+  # valve3: the row is QUALITATIVE (the paper's percentage lost its digits). Criterion fixed
+  # in this commit, BEFORE the re-run with the valve3 lift law: every admissible reading of
+  # 'about x %' (row 4a: 10, 20, 30, 40 or 100) is >= 10 %, so the paper's claim is reproduced
+  # if the opening-phase peak rises by at least rise_min_percent.
+  rise_min_percent: 10.0
