@@ -22,7 +22,7 @@ notes: >
   (requests_valve2.md item 5). Belts: linear two-span torsional springs (kb, q_belt) until
   the core's belt element (pre-load loss) exists. tau8 = tau8' = 0 (see
   params/rivola2002_model.yaml). One-sided joints: the far-gap workaround of the valve-train
-  file (H = 0.1 m). Values: Table 1 (paper), rivola2002_model.yaml (described, not printed).
+  file (H = 0.1 m) at the four rocker joints; the seat is the core's one-sided gap_contact. Values: Table 1 (paper), rivola2002_model.yaml (described, not printed).
 values: [../rivola2002_table1.yaml, ../rivola2002_model.yaml]
 derive: machdyn.studies.rivola2002:derive_12dof
 dofs:
@@ -116,11 +116,6 @@ couplings:
     description: "x6 + H: the a side of joint 6"
     ratio: 1.0
     offset: {ref: one_sided_shift}
-  - id: x5_seat
-    master: x5
-    description: "x5 - H: the seat contact closes at x5 = 0"
-    ratio: 1.0
-    offset: {ref: one_sided_shift_negative}
 elements:
   - id: belt1
     type: spring_damper
@@ -262,8 +257,9 @@ elements:
   - id: seat
     type: gap_contact
     description: "valve head on the seat k5' (FEM, one-sided: closes at x5 = 0), c = q_seat k5'"
-    between: [ground, x5_seat]
-    clearance_total: {ref: gap_total_seat}
+    between: [ground, x5]
+    side: negative                       # the core's one-sided gap: closes when x5 < 0 (valve3)
+    clearance: {value: 0, unit: mm}
     stiffness: {ref: k5p}
     damping_q: {ref: q_seat}
   - id: return_spring

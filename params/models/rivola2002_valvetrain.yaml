@@ -62,11 +62,6 @@ couplings:
     description: "x6 + H: the a side of joint 6"
     ratio: 1.0
     offset: {ref: one_sided_shift}
-  - id: x5_seat
-    master: x5
-    description: "x5 - H: the seat contact closes at x5 = 0"
-    ratio: 1.0
-    offset: {ref: one_sided_shift_negative}
 elements:
   - id: joint4
     type: gap_contact
@@ -160,8 +155,9 @@ elements:
   - id: seat
     type: gap_contact
     description: "valve head on the seat k5' (FEM, one-sided: closes at x5 = 0), c = q_seat k5'"
-    between: [ground, x5_seat]
-    clearance_total: {ref: gap_total_seat}
+    between: [ground, x5]
+    side: negative                       # the core's one-sided gap: closes when x5 < 0 (valve3)
+    clearance: {value: 0, unit: mm}
     stiffness: {ref: k5p}
     damping_q: {ref: q_seat}
   - id: return_spring
