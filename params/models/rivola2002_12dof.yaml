@@ -4,7 +4,7 @@ description: >
   driveline, Rivola, Carlini & Dalpiaz (c. 2002), Sect. 3.1: motor pulley phi0 at constant
   speed (reduced to the intermediate shaft by tau1) -> first timing belt kb1 -> intermediate
   shaft Js1 (phi1) -ks1- flywheel Js2 (phi2) -ks2- Js3 (phi3) -> second timing belt kb2 on
-  tau2 phi3 - theta1 -> camshaft pulley J1 (theta1) -k1- positive cam disc J2 (theta2) -k2-
+  r_cam theta1 - r_int phi3 -> camshaft pulley J1 (theta1) -k1- positive cam disc J2 (theta2) -k2-
   negative cam disc J3 (theta3); camshaft bending x7, x8 (m7 = m8, k7 = k8) entering the cam
   contacts through tau7, tau7', tau8, tau8'; the valve train of
   params/models/rivola2002_valvetrain.yaml (rockers x4, x6, adjuster x1, head x5, four
@@ -19,10 +19,10 @@ notes: >
   second valve of the camshaft ('applies the same forces and torques to the camshaft') is
   added by machdyn.studies.rivola2002.rivola2002_12dof(second_mechanism=True) as an exact
   copy of the valve train (4 dofs more) until the core can scale a coupling's reaction
-  (requests_valve2.md item 5). Belts: linear two-span torsional springs (kb, q_belt) until
-  the core's belt element (pre-load loss) exists. tau8 = tau8' = 0 (see
-  params/rivola2002_model.yaml). One-sided joints: the far-gap workaround of the valve-train
-  file (H = 0.1 m) at the four rocker joints; the seat is the core's one-sided gap_contact. Values: Table 1 (paper), rivola2002_model.yaml (described, not printed).
+  (requests_valve2.md item 5). Belts: the core's belt element (two pre-loaded spans, slack
+  when the pre-load is lost; valve3). tau8 = tau8' = 0 (see
+  params/rivola2002_model.yaml). One-sided joints and seat: the core's one-sided gap_contact (valve3; the far-gap
+  workaround of valve2 is gone). Values: Table 1 (paper), rivola2002_model.yaml (described, not printed).
 values: [../rivola2002_table1.yaml, ../rivola2002_model.yaml]
 derive: machdyn.studies.rivola2002:derive_12dof
 dofs:
@@ -80,14 +80,9 @@ inputs:
     description: "brushless motor pulley angle reduced to the intermediate shaft (tau1 x motor angle), constant speed = camshaft speed / tau2"
     motion: {law: constant_speed, speed: {value: 13000, unit: rpm}, start_angle: {value: 0, unit: deg}}
 couplings:
-  - id: phi3_on_camshaft
-    kind: rotational
-    description: "tau2 phi3: the second belt acts on tau2 phi3 - theta1 (kb2 referred to the camshaft)"
-    master: phi3
-    ratio: {ref: tau2}
   - id: cam_positive
     kind: translational
-    description: "positive cam contact y2 = x2(theta2) + tau7 x7 + tau8 x8 (+ H: one-sided joint 4)"
+    description: "positive cam contact y2 = x2(theta2) + tau7 x7 + tau8 x8"
     terms:
       - {master: theta2, ratio: {ref: lift_ratio_positive, over: theta2, periodic: true}}
       - {master: x7, ratio: {ref: tau7}}
@@ -101,27 +96,18 @@ couplings:
       - {master: x7, ratio: {ref: tau7p}}
       - {master: x8, ratio: {ref: tau8p}}
     offset: {ref: cam_negative_offset}
-  - id: x4_shifted
-    master: x4
-    description: "x4 + H: the a side of joint 4' (one-sided workaround)"
-    ratio: 1.0
-    offset: {ref: one_sided_shift}
-  - id: x1_shifted
-    master: x1
-    description: "x1 + H: the a side of joint 6'"
-    ratio: 1.0
-    offset: {ref: one_sided_shift}
-  - id: x6_shifted
-    master: x6
-    description: "x6 + H: the a side of joint 6"
-    ratio: 1.0
-    offset: {ref: one_sided_shift}
 elements:
   - id: belt1
-    type: spring_damper
-    description: "first timing belt kb1 (two preloaded spans, on the intermediate-shaft axis), c = q_belt kb1"
+    type: belt
+    description: >
+      first timing belt kb1: two pre-loaded spans (k = kb1 / (2 r^2) each, T0 = belt1_preload)
+      on the 30 mm pulley of the intermediate shaft (the motor pulley reduced by tau1 has the
+      same radius in phi0), c = q_belt k per span; a span that loses its pre-load goes slack
     between: [phi0, phi1]
-    stiffness: {ref: kb1}
+    radius_a: {ref: belt1_radius}
+    radius_b: {ref: belt1_radius}
+    span_stiffness: {ref: belt1_span_stiffness}
+    preload: {ref: belt1_preload}
     damping_q: {ref: q_belt}
   - id: shaft1
     type: spring_damper
@@ -136,10 +122,17 @@ elements:
     stiffness: {ref: ks2}
     damping_q: {ref: q_shaft}
   - id: belt2
-    type: spring_damper
-    description: "second timing belt kb2 on tau2 phi3 - theta1 (referred to the camshaft), c = q_belt kb2"
-    between: [phi3_on_camshaft, theta1]
-    stiffness: {ref: kb2}
+    type: belt
+    description: >
+      second timing belt kb2: intermediate pulley (27.5 mm = tau2 x 55 mm) to the 55 mm
+      camshaft pulley, two pre-loaded spans (k = kb2 / (2 r_cam^2) each, T0 = belt2_preload),
+      c = q_belt k per span; at 6500 rpm a span loses its pre-load under the cam torque
+      (Sect. 3.1: 'the belt can lose its pre-load'), the torsional stiffness then halves
+    between: [phi3, theta1]
+    radius_a: {ref: belt2_radius_intermediate}
+    radius_b: {ref: belt2_radius_camshaft}
+    span_stiffness: {ref: belt2_span_stiffness}
+    preload: {ref: belt2_preload}
     damping_q: {ref: q_belt}
   - id: camshaft1
     type: spring_damper
@@ -172,7 +165,8 @@ elements:
       cam-side FEM stiffness k4*(x1) in series with the Palmgren cam contact (l = 10 mm,
       physical at the cam arm, reduced by |tau7|), c = q_joint k_tangent, squeeze film
     between: [cam_positive, x4]
-    clearance_total: {ref: gap_total_joint4}
+    side: negative                       # one-sided (core): closes when b - a < -delta4
+    clearance: {ref: delta4}
     stiffness: {ref: k4s_fem, over: x1}
     damping_q: {ref: q_joint}
     hertz:
@@ -192,8 +186,9 @@ elements:
     description: >
       positive rocker - adjuster, backlash delta4': closes when x4 - x1 >= delta4'; adjuster-side
       FEM stiffness k4'*(x1) + Palmgren tip contact (l = 6 mm), squeeze film
-    between: [x4_shifted, x1]
-    clearance_total: {ref: gap_total_joint4p}
+    between: [x4, x1]
+    side: negative                       # one-sided (core): closes when b - a < -delta4p
+    clearance: {ref: delta4p}
     stiffness: {ref: k4ps_fem, over: x1}
     damping_q: {ref: q_joint}
     hertz:
@@ -212,8 +207,9 @@ elements:
       adjuster (closing collar) - negative rocker fork, backlash delta6': closes when
       x1 - x6 >= delta6' (the fork pulls the valve closed); FEM k6'*(x1) + two Palmgren
       fingers (2 x 3 mm), squeeze film
-    between: [x1_shifted, x6]
-    clearance_total: {ref: gap_total_joint6p}
+    between: [x1, x6]
+    side: negative                       # one-sided (core): closes when b - a < -delta6p
+    clearance: {ref: delta6p}
     stiffness: {ref: k6ps_fem, over: x1}
     damping_q: {ref: q_joint}
     hertz:
@@ -232,8 +228,9 @@ elements:
       negative rocker - negative cam, backlash delta6: closes when x6 - x3 >= delta6 (the cam
       pushes the rocker towards closing); FEM k6*(x1) + Palmgren cam contact reduced by
       |tau7'|, squeeze film
-    between: [x6_shifted, cam_negative]
-    clearance_total: {ref: gap_total_joint6}
+    between: [x6, cam_negative]
+    side: negative                       # one-sided (core): closes when b - a < -delta6
+    clearance: {ref: delta6}
     stiffness: {ref: k6s_fem, over: x1}
     damping_q: {ref: q_joint}
     hertz:

@@ -12,10 +12,8 @@ description: >
   The limit of the 12-dof model (params/models/rivola2002_12dof.yaml) with the camshaft and
   the driveline made rigid. Speed: rivola2002_valvetrain_at_speed(model, rpm).
 notes: >
-  One-sided joints with the two-sided gap_contact (workaround until the core has a one-sided
-  gap, /work/wt/_prompts/requests_valve2.md item 1): the 'a' side of each joint is shifted by
-  H = 0.1 m (a coupling offset, or the cam input's offset_m) and clearance_total = 2 (H +
-  delta), so the joint closes at the printed backlash on one side and never on the other.
+  One-sided joints: the core's one-sided gap_contact (side: negative, clearance = the
+  printed backlash; valve3 replaced the far-gap workaround of valve2, same results).
   Values: params/rivola2002_table1.yaml (paper), params/rivola2002_model.yaml (described,
   not printed), derived by machdyn.studies.rivola2002:derive_12dof.
 values: [../rivola2002_table1.yaml, ../rivola2002_model.yaml]
@@ -35,11 +33,11 @@ dofs:
     mass: {ref: m5}
 inputs:
   - id: cam_positive
-    description: "positive cam lift x2(theta) + H (one-sided shift of joint 4), rigid camshaft"
+    description: "positive cam lift x2(theta), rigid camshaft"
     motion:
       law: function
       function: "machdyn.studies.rivola2002:rivola2002_cam_input"
-      args: {speed_rpm: 6500.0, side: positive, start_deg: 0.0, offset_m: 0.1}
+      args: {speed_rpm: 6500.0, side: positive, start_deg: 0.0, offset_m: 0.0}
   - id: cam_negative
     description: "negative cam lift x3(theta) (= x2: conjugate), rigid camshaft"
     motion:
@@ -47,21 +45,6 @@ inputs:
       function: "machdyn.studies.rivola2002:rivola2002_cam_input"
       args: {speed_rpm: 6500.0, side: negative, start_deg: 0.0, offset_m: 0.0}
 couplings:
-  - id: x4_shifted
-    master: x4
-    description: "x4 + H: the a side of joint 4' (one-sided workaround)"
-    ratio: 1.0
-    offset: {ref: one_sided_shift}
-  - id: x1_shifted
-    master: x1
-    description: "x1 + H: the a side of joint 6'"
-    ratio: 1.0
-    offset: {ref: one_sided_shift}
-  - id: x6_shifted
-    master: x6
-    description: "x6 + H: the a side of joint 6"
-    ratio: 1.0
-    offset: {ref: one_sided_shift}
 elements:
   - id: joint4
     type: gap_contact
@@ -70,7 +53,8 @@ elements:
       cam-side FEM stiffness k4*(x1) in series with the Palmgren cam contact (l = 10 mm,
       physical at the cam arm, reduced by |tau7|), c = q_joint k_tangent, squeeze film
     between: [cam_positive, x4]
-    clearance_total: {ref: gap_total_joint4}
+    side: negative                       # one-sided (core): closes when b - a < -delta4
+    clearance: {ref: delta4}
     stiffness: {ref: k4s_fem, over: x1}
     damping_q: {ref: q_joint}
     hertz:
@@ -90,8 +74,9 @@ elements:
     description: >
       positive rocker - adjuster, backlash delta4': closes when x4 - x1 >= delta4'; adjuster-side
       FEM stiffness k4'*(x1) + Palmgren tip contact (l = 6 mm), squeeze film
-    between: [x4_shifted, x1]
-    clearance_total: {ref: gap_total_joint4p}
+    between: [x4, x1]
+    side: negative                       # one-sided (core): closes when b - a < -delta4p
+    clearance: {ref: delta4p}
     stiffness: {ref: k4ps_fem, over: x1}
     damping_q: {ref: q_joint}
     hertz:
@@ -110,8 +95,9 @@ elements:
       adjuster (closing collar) - negative rocker fork, backlash delta6': closes when
       x1 - x6 >= delta6' (the fork pulls the valve closed); FEM k6'*(x1) + two Palmgren
       fingers (2 x 3 mm), squeeze film
-    between: [x1_shifted, x6]
-    clearance_total: {ref: gap_total_joint6p}
+    between: [x1, x6]
+    side: negative                       # one-sided (core): closes when b - a < -delta6p
+    clearance: {ref: delta6p}
     stiffness: {ref: k6ps_fem, over: x1}
     damping_q: {ref: q_joint}
     hertz:
@@ -130,8 +116,9 @@ elements:
       negative rocker - negative cam, backlash delta6: closes when x6 - x3 >= delta6 (the cam
       pushes the rocker towards closing); FEM k6*(x1) + Palmgren cam contact reduced by
       |tau7'|, squeeze film
-    between: [x6_shifted, cam_negative]
-    clearance_total: {ref: gap_total_joint6}
+    between: [x6, cam_negative]
+    side: negative                       # one-sided (core): closes when b - a < -delta6
+    clearance: {ref: delta6}
     stiffness: {ref: k6s_fem, over: x1}
     damping_q: {ref: q_joint}
     hertz:

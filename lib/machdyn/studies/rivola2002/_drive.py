@@ -106,8 +106,7 @@ def rivola2002_valvetrain_at_speed(model, speed_rpm: float, *, start_deg: float 
 RIVOLA2002_12DOF_FILE = "params/models/rivola2002_12dof.yaml"
 #: the valve-train part of the 12-dof model (copied for the second mechanism)
 VALVE_TRAIN_DOFS = ("x4", "x6", "x1", "x5")
-VALVE_TRAIN_COUPLINGS = ("cam_positive", "cam_negative", "x4_shifted", "x1_shifted",
-                         "x6_shifted")
+VALVE_TRAIN_COUPLINGS = ("cam_positive", "cam_negative")
 VALVE_TRAIN_ELEMENTS = ("joint4", "joint4p", "joint6p", "joint6", "stem", "seat",
                         "return_spring")
 #: rotational dofs on the intermediate-shaft axis (speed = camshaft speed / tau2)

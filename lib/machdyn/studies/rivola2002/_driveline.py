@@ -2,7 +2,8 @@
 
 The 12-dof model's pulley theta1 and flywheel phi2 (reduced to the camshaft by tau2) over
 the last simulated revolution at a camshaft speed, and the what-if of a stiffer second belt
-(kb2 scaled; its damper c = q_belt kb2 scales with it) that shows the belt compliance as the
+(the span stiffness of belt 2 scaled, the pre-load kept; its damper c = q_belt k scales
+with it) that shows the belt compliance as the
 cause of the pulley-speed oscillation (Sect. 5).
 """
 from __future__ import annotations
@@ -70,8 +71,8 @@ def pulley_speed_cycle(speed_rpm: float = 6500.0, *, n_revolutions: int = 4,
     n = int(n_revolutions)
     model = rivola2002_12dof(speed_rpm)
     if belt2_scale != 1.0:
-        k = float(model.element("belt2").params["stiffness"])
-        model = model.with_params("belt2", stiffness=k * float(belt2_scale))
+        k = float(model.element("belt2").params["span_stiffness"])
+        model = model.with_params("belt2", span_stiffness=k * float(belt2_scale))
     period = 60.0 / float(speed_rpm)
     r = simulate(model, n * period, output_rate_hz=50000)
     t = r.time_s

@@ -12,10 +12,8 @@ import numpy as np
 
 from machdyn.errors import MachdynInputError
 from machdyn.models import simulate
-from machdyn.params import load_table
-from machdyn.paths import resolve
 from machdyn.studies.rivola2002._drive import rivola2002_12dof
-from machdyn.studies.rivola2002._model import JOINT_BACKLASH_SYMBOLS, derive_12dof
+from machdyn.studies.rivola2002._model import JOINT_BACKLASH_SYMBOLS
 from machdyn.studies.rivola2002._params import load_rivola2002_table1
 
 __all__ = ["ContactForceCycle", "contact_force_cycle", "with_backlashes"]
@@ -56,19 +54,18 @@ def with_backlashes(model, which: str = "increased"):
     """The model with the joints' clearances of Table 1's nominal or increased set.
 
     Every joint of :data:`JOINT_BACKLASH_SYMBOLS` (and its second-mechanism copy ``*_b``)
-    gets ``clearance_total = 2 (H + delta)`` of the far-gap workaround.
+    gets ``clearance = delta`` (one-sided ``gap_contact``).
     """
     if which not in ("nominal", "increased"):
         raise MachdynInputError(f"unknown backlash set '{which}'", field="backlash",
                                 fix="use 'nominal' or 'increased'")
-    derived = derive_12dof(load_rivola2002_table1(),
-                           load_table(resolve("params/rivola2002_model.yaml")))
-    suffix = "" if which == "nominal" else "_increased"
+    table = load_rivola2002_table1()
     ids = {e.id for e in model.elements}
-    for joint in JOINT_BACKLASH_SYMBOLS:
+    for joint, (nominal, increased) in JOINT_BACKLASH_SYMBOLS.items():
+        sym = nominal if which == "nominal" else increased
         for eid in (joint, joint + "_b"):
             if eid in ids:
-                model = model.with_params(eid, clearance_total=derived[f"gap_total_{joint}{suffix}"])
+                model = model.with_params(eid, clearance=float(table[sym]))
     return model
 
 

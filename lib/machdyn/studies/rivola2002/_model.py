@@ -105,7 +105,7 @@ def derive_12dof(*tables: Mapping) -> dict:
         in the length); ``one_sided_shift`` = :data:`ONE_SIDED_FAR_GAP_M`,
         ``gap_total_<joint>`` and ``gap_total_<joint>_increased`` = 2 (H + delta) [m] of the
         four joints (:data:`JOINT_BACKLASH_SYMBOLS`), ``gap_total_seat`` = 2 H (the seat closes
-        at x5 = 0); ``cam_positive_offset`` = lift(0) + H, ``cam_negative_offset`` = lift(0)
+        at x5 = 0); ``cam_positive_offset`` = ``cam_negative_offset`` = lift(0)
         (the offsets of the 12-dof model's cam-contact couplings).
     """
     table: dict = {}
@@ -146,8 +146,8 @@ def derive_12dof(*tables: Mapping) -> dict:
             if sym in table:
                 out[f"gap_total_{joint}{suffix}"] = 2.0 * (h + float(table[sym]))
     out["gap_total_seat"] = 2.0 * h
-    # the cam-contact couplings of the 12-dof model: lift(theta) + tau7 x7 + tau8 x8, the
-    # positive one shifted by H (its joint is one-sided through the far-gap workaround)
-    out["cam_positive_offset"] = out["lift_offset_positive"] + h
+    # the cam-contact couplings of the 12-dof model: lift(theta) + tau7 x7 + tau8 x8 (the
+    # joints are the core's one-sided gap_contact since valve3: no shift)
+    out["cam_positive_offset"] = out["lift_offset_positive"]
     out["cam_negative_offset"] = out["lift_offset_negative"]
     return out
