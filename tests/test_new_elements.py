@@ -285,3 +285,60 @@ def test_one_sided_gap_contact_closes_on_its_side_only():
     free = simulate(model(1.0), 1.6e-3, dt_s=2e-7)
     assert np.all(free.state("seat") == 0.0)
     np.testing.assert_allclose(free.coordinate("x"), -v0 * free.time_s, rtol=1e-9, atol=1e-12)
+
+
+def test_gap_contact_compressive_only_separates_where_the_force_vanishes():
+    """gap_contact with c = q k: without the option the damper pulls on the separating mass
+    (a tensile contact force) until the geometric contact opens; with ``compressive_only``
+    the force is clipped at 0 and the mass leaves where k d + c d' = 0 (Kelvin-Voigt
+    closed form, as the impact element), with the energy balance closed."""
+    m, k, v0, q = 0.1, 1.0e6, 1.0, 1e-4                 # zeta 0.16
+    c = q * k
+    wn = np.sqrt(k / m)
+    z = c / (2 * np.sqrt(k * m))
+    wd = wn * np.sqrt(1 - z * z)
+
+    def d(t):
+        return v0 / wd * np.exp(-z * wn * t) * np.sin(wd * t)
+
+    def dd(t):
+        return v0 * np.exp(-z * wn * t) * (np.cos(wd * t) - z * wn / wd * np.sin(wd * t))
+
+    t_sep = brentq(lambda t: k * d(t) + c * dd(t), 0.5 * np.pi / wd, np.pi / wd)
+
+    def model(no_pull):
+        p = {"side": -1.0, "clearance": 0.0, "stiffness": k, "damping_q": q}
+        if no_pull is not None:
+            p["compressive_only"] = no_pull
+        return Model("gap_drop", (Dof("x", "translational", m, 1e-4, -v0),),
+                     elements=(Element("seat", "gap_contact", "ground", "x", p),))
+
+    clipped = simulate(model(True), 1.6e-3, dt_s=1e-7)
+    assert clipped.coordinate("x", "velocity")[-1] == pytest.approx(-dd(t_sep), rel=2e-3)
+    assert np.all(clipped.force("seat") >= 0.0)                 # never pulls
+    # energy: what the clip gives up is dissipated (the residual after the bounce; the first
+    # touch has the one-sample damper jump of any gap_contact with c > 0, with or without)
+    v_after = clipped.coordinate("x", "velocity")[-1]
+    assert abs(clipped.energy_residual()[-1]) < 1e-4 * 0.5 * m * v0 ** 2
+    assert clipped.energy["dissipated"][-1] == pytest.approx(0.5 * m * (v0 ** 2 - v_after ** 2),
+                                                             rel=1e-3)
+    # (no reference-path check: solve_ivp on a one-sided gap_contact drop returns one sample
+    # short, "reference produced 1600 of 1601 samples", with or without the option; reported)
+    # the default (and compressive_only: false) keeps Eq. (3): the damper pulls at the end
+    for pulls in (simulate(model(None), 1.6e-3, dt_s=1e-7),
+                  simulate(model(False), 1.6e-3, dt_s=1e-7)):
+        assert pulls.force("seat").min() < -0.1 * c * v0
+        # the pull slows the separation: it leaves slower than the closed form's -dd(t_sep)
+        assert pulls.coordinate("x", "velocity")[-1] < 0.98 * -dd(t_sep)
+
+
+def test_gap_contact_compressive_only_from_a_file(tmp_path):
+    base = ("model: g\ndofs:\n  - {id: x, mass: {value: 0.1, unit: kg}}\nelements:\n"
+            "  - id: seat\n    type: gap_contact\n    between: [ground, x]\n    side: negative\n"
+            "    stiffness: {value: 1.0e6, unit: N/m}\n")
+    (tmp_path / "ok.yaml").write_text(base + "    compressive_only: true\n")
+    assert load_model(tmp_path / "ok.yaml").element("seat").params["compressive_only"] is True
+    (tmp_path / "bad.yaml").write_text(base + "    compressive_only: yes please\n")
+    with pytest.raises(MachdynInputError) as exc:
+        load_model(tmp_path / "bad.yaml")
+    assert "compressive_only" in str(exc.value) and "bad.yaml" in str(exc.value)

@@ -105,7 +105,9 @@ FP_RB = 21          #: belt: pulley radius of b [m]
 FP_K2 = 22          #: nonlinear spring: k2 [N/m^2] (k1 in FP_K)
 FP_K3 = 23          #: nonlinear spring: k3 [N/m^3]
 FP_STAB = 24        #: stability scale: impact penetration / spring deflection of the tangent [m]
-N_FLOAT = 25
+FP_NO_PULL = 25     #: gap contact: 1 = compressive only (the contact force is clipped at 0,
+                    #: the damper cannot pull on a fast separation), 0 = F = -k pen - c du
+N_FLOAT = 26
 
 # --- int parameter columns (el_ip) ---------------------------------------------------
 IP_K_TABLE = 0       #: table id of k(s) or -1

@@ -32,7 +32,7 @@ _FORCE_DIM = {"translational": "force", "rotational": "torque"}
 _ELEMENT_KEYS = {
     "spring_damper": ("stiffness", "damping", "damping_q", "offset", "preload"),
     "gap_contact": ("clearance_total", "stiffness", "damping", "damping_q", "hertz",
-                    "squeeze_film", "side", "clearance"),
+                    "squeeze_film", "side", "clearance", "compressive_only"),
     "coulomb_friction": ("mu", "seal_force", "normal_force", "normal_from", "normal_ratio"),
     "external_force": ("law",),
     "impact": ("side", "clearance", "stiffness", "exponent", "damping", "penetration_depth",
@@ -386,6 +386,12 @@ def _element(ctx, node, i, parts, all_ids):
                               "add side: positive|negative, or use clearance_total")
             p["clearance_total"] = _quantity(ctx, node["clearance_total"], _POS_DIM[kind],
                                              f"{f}.clearance_total")
+        if "compressive_only" in node:
+            if not isinstance(node["compressive_only"], bool):
+                raise ctx.err(f"compressive_only must be true or false, got "
+                              f"{node['compressive_only']!r}", f"{f}.compressive_only",
+                              "write compressive_only: true (the contact cannot pull) or false")
+            p["compressive_only"] = bool(node["compressive_only"])
         hz = node.get("hertz")
         if hz is not None:
             fh = f"{f}.hertz"
