@@ -253,10 +253,16 @@ elements:
     damping_q: {ref: q_stem}
   - id: seat
     type: gap_contact
-    description: "valve head on the seat k5' (FEM, one-sided: closes at x5 = 0), c = q_seat k5'"
+    description: >
+      valve head on the seat k5' (FEM, one-sided: closes at x5 = 0), c = q_seat k5', compressive
+      only: the seat face is dry (no oil film that could resist the separation), so the contact
+      damper must not pull the head back onto the seat (it pulled up to 0.2 kN before valve3).
+      The lubricated rocker joints keep the paper's c = q k, which resists separation as an
+      oil film does (see docs/reconstruction-rivola2002.md Sect. 12.0)
     between: [ground, x5]
     side: negative                       # the core's one-sided gap: closes when x5 < 0 (valve3)
     clearance: {value: 0, unit: mm}
+    compressive_only: true               # a dry seat cannot pull the head (valve3); see description
     stiffness: {ref: k5p}
     damping_q: {ref: q_seat}
   - id: return_spring
