@@ -198,6 +198,7 @@ def test_closure_at_6500_rpm_is_periodic_and_on_time():
         assert abs(x5[i0]) <= abs(v5[i0]) / 200000 + 1e-6
         dwell = (ang > 20) & (ang < 100)
         assert np.max(np.abs(f4[dwell])) < 1.0           # the dwell is quiet again
+        assert r.force("seat")[sel].min() >= 0.0          # the dry seat never pulls (-0.22 kN before)
     n = min(map(len, x5_rev))
     assert abs(seat_deg[0] - seat_deg[1]) < 0.2
     assert np.max(np.abs(x5_rev[0][:n] - x5_rev[1][:n])) < 20e-6   # 6 um measured

@@ -19,17 +19,10 @@ from machdyn.params import Tabulated
 from machdyn.studies.rivola2002._params import rivola2002_cam_pair
 
 __all__ = ["derive_12dof", "palmgren_parallel_deflection", "belt_span_stiffness",
-           "CAM_RATIO_INTERVALS", "ONE_SIDED_FAR_GAP_M", "JOINT_BACKLASH_SYMBOLS"]
+           "CAM_RATIO_INTERVALS", "JOINT_BACKLASH_SYMBOLS"]
 
 #: grid intervals per revolution of the cam ratio tables (0.125 deg; lift error ~0.03 um)
 CAM_RATIO_INTERVALS = 2880
-
-#: Workaround for one-sided joints with the two-sided ``gap_contact`` (until the core has a
-#: one-sided gap with Hertz and squeeze film, requests_valve2.md item 1): the "a" side of each
-#: joint is shifted by this distance (a coupling offset) and the total clearance is
-#: 2 (H + delta), so the joint closes at the printed backlash delta on one side and only at
-#: 2 H + delta (never: the lift is 11.2 mm) on the other.
-ONE_SIDED_FAR_GAP_M = 0.1
 
 #: joint -> (nominal backlash symbol, increased-backlash symbol) of Table 1
 JOINT_BACKLASH_SYMBOLS = {"joint4": ("delta4", "delta4_increased"),
@@ -102,10 +95,7 @@ def derive_12dof(*tables: Mapping) -> dict:
         ``belt1_span_stiffness``, ``belt2_span_stiffness`` [N/m];
         ``belt2_radius_intermediate`` = tau2 r_cam [m];
         ``film_length_adjuster_negative`` = contacts x finger length [m] (Eq. (1) is linear
-        in the length); ``one_sided_shift`` = :data:`ONE_SIDED_FAR_GAP_M`,
-        ``gap_total_<joint>`` and ``gap_total_<joint>_increased`` = 2 (H + delta) [m] of the
-        four joints (:data:`JOINT_BACKLASH_SYMBOLS`), ``gap_total_seat`` = 2 H (the seat closes
-        at x5 = 0); ``cam_positive_offset`` = ``cam_negative_offset`` = lift(0)
+        in the length); ``cam_positive_offset`` = ``cam_negative_offset`` = lift(0)
         (the offsets of the 12-dof model's cam-contact couplings).
     """
     table: dict = {}
@@ -138,14 +128,6 @@ def derive_12dof(*tables: Mapping) -> dict:
     out["belt2_radius_intermediate"] = float(table["tau2"]) * float(table["belt2_radius_camshaft"])
     out["film_length_adjuster_negative"] = (float(table["hertz_contacts_adjuster_negative"])
                                             * float(table["hertz_length_adjuster_negative"]))
-    h = ONE_SIDED_FAR_GAP_M
-    out["one_sided_shift"] = h
-    out["one_sided_shift_negative"] = -h
-    for joint, syms in JOINT_BACKLASH_SYMBOLS.items():
-        for sym, suffix in zip(syms, ("", "_increased")):
-            if sym in table:
-                out[f"gap_total_{joint}{suffix}"] = 2.0 * (h + float(table[sym]))
-    out["gap_total_seat"] = 2.0 * h
     # the cam-contact couplings of the 12-dof model: lift(theta) + tau7 x7 + tau8 x8 (the
     # joints are the core's one-sided gap_contact since valve3: no shift)
     out["cam_positive_offset"] = out["lift_offset_positive"]
