@@ -19,13 +19,16 @@ Paper-specific code only (no element physics; the model itself is the file
   (:func:`pulley_speed_cycle`);
 - :mod:`._closure`: Figs. 7 and 13, seat impact, bounces, final closure (:func:`closure_events`);
 - :mod:`._forces`: Figs. 10 and 12, the positive cam-rocker contact force, nominal and
-  increased backlashes (:func:`contact_force_cycle`).
+  increased backlashes (:func:`contact_force_cycle`);
+- :mod:`._constant_stiffness`: Fig. 9, the constant-rocker-stiffness variant
+  (:func:`with_constant_rocker_stiffness`) and the oscillation period of a phase.
 
 Every name is re-exported by :mod:`machdyn.studies` too.
 """
 
-from machdyn.studies.rivola2002 import (_acceleration, _bench, _closure, _drive, _driveline,
-                                        _forces, _model, _params)
+from machdyn.studies.rivola2002 import (_acceleration, _bench, _closure, _constant_stiffness,
+                                        _drive, _driveline, _forces, _model, _params)
+from machdyn.studies.rivola2002._constant_stiffness import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._forces import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._closure import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._driveline import *  # noqa: F401,F403
@@ -37,4 +40,4 @@ from machdyn.studies.rivola2002._params import *  # noqa: F401,F403
 
 __all__ = [*_params.__all__, *_model.__all__, *_drive.__all__, *_bench.__all__,
            *_acceleration.__all__, *_driveline.__all__, *_closure.__all__,
-           *_forces.__all__]
+           *_forces.__all__, *_constant_stiffness.__all__]

@@ -63,7 +63,7 @@ def _last_revolution(t, y, period, n_rev):
 
 
 def valve_acceleration_comparison(speed_rpm: float, *, n_revolutions: int = 3,
-                                  seed: int | None = None) -> AccelerationComparison:
+                                  seed: int | None = None, model=None) -> AccelerationComparison:
     """Model vs bench valve acceleration at one camshaft speed (Figs. 4-6).
 
     Parameters
@@ -74,6 +74,9 @@ def valve_acceleration_comparison(speed_rpm: float, *, n_revolutions: int = 3,
         Revolutions simulated from the nominal-speed start (>= 2); the last one is shown.
     seed : int, optional
         Vibrometer noise seed (default the bench file's ``vib_seed``).
+    model : machdyn.models.Model, optional
+        A variant of the 12-dof model at ``speed_rpm`` to compare with the bench (Fig. 9's
+        constant rocker stiffness); default :func:`rivola2002_12dof` at that speed.
     """
     if int(n_revolutions) < 2:
         raise MachdynInputError(f"n_revolutions must be >= 2, got {n_revolutions}",
@@ -82,7 +85,8 @@ def valve_acceleration_comparison(speed_rpm: float, *, n_revolutions: int = 3,
     period = 60.0 / float(speed_rpm)
     a_max = theoretical_max_acceleration(speed_rpm)
     bench = load_rivola2002_bench()
-    model_run = simulate(rivola2002_12dof(speed_rpm), n * period, output_rate_hz=200000)
+    model = rivola2002_12dof(speed_rpm) if model is None else model
+    model_run = simulate(model, n * period, output_rate_hz=200000)
     ang_m, acc_m = _last_revolution(model_run.time_s, model_run.coordinate("x5", "acceleration"),
                                     period, n)
     truth_run = simulate(rivola2002_truth_model(speed_rpm), n * period,
