@@ -21,13 +21,17 @@ Paper-specific code only (no element physics; the model itself is the file
 - :mod:`._forces`: Figs. 10 and 12, the positive cam-rocker contact force, nominal and
   increased backlashes (:func:`contact_force_cycle`);
 - :mod:`._constant_stiffness`: Fig. 9, the constant-rocker-stiffness variant
-  (:func:`with_constant_rocker_stiffness`) and the oscillation period of a phase.
+  (:func:`with_constant_rocker_stiffness`) and the oscillation period of a phase;
+- :mod:`._wavelet_map`: Fig. 8, the dynamic part of the valve acceleration, model and bench
+  (:func:`dynamic_valve_acceleration`) for the wavelet maps.
 
 Every name is re-exported by :mod:`machdyn.studies` too.
 """
 
 from machdyn.studies.rivola2002 import (_acceleration, _bench, _closure, _constant_stiffness,
-                                        _drive, _driveline, _forces, _model, _params)
+                                        _drive, _driveline, _forces, _model, _params,
+                                        _wavelet_map)
+from machdyn.studies.rivola2002._wavelet_map import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._constant_stiffness import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._forces import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._closure import *  # noqa: F401,F403
@@ -40,4 +44,5 @@ from machdyn.studies.rivola2002._params import *  # noqa: F401,F403
 
 __all__ = [*_params.__all__, *_model.__all__, *_drive.__all__, *_bench.__all__,
            *_acceleration.__all__, *_driveline.__all__, *_closure.__all__,
-           *_forces.__all__, *_constant_stiffness.__all__]
+           *_forces.__all__, *_constant_stiffness.__all__,
+           *_wavelet_map.__all__]
