@@ -41,6 +41,8 @@ rivola2002_fig11_pulley_speed: {rel: 0.02, abs: 1.0e-6}
 # Figs. 7, 13: closure angles and bounce heights of the 12-dof model and its bench (impacts)
 rivola2002_fig07_closure: {rel: 0.02, abs: 1.0e-6}
 rivola2002_fig09_constant_stiffness: {rel: 0.02, abs: 1.0e-6}
+# Fig. 8: impact angles and phase resonances read from the wavelet maps (model and bench)
+rivola2002_fig08_wavelet: {rel: 0.02, abs: 1.0e-6}
 rivola2002_fig13_broken_spring: {rel: 0.02, abs: 1.0e-6}
 # Figs. 10, 12: contact-force shares and peak rises of the 12-dof model (impacts)
 rivola2002_fig10_contact_force: {rel: 0.02, abs: 1.0e-6}
