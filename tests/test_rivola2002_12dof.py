@@ -12,10 +12,10 @@ import pytest
 from scipy import linalg
 
 from machdyn.models import load_model, modal_analysis, simulate
-from machdyn.params import load_table
 from machdyn.paths import resolve
-from machdyn.studies import (load_rivola2002_table1, rivola2002_12dof, rivola2002_12dof_at_speed,
+from machdyn.studies import (rivola2002_12dof, rivola2002_12dof_at_speed,
                              rivola2002_cam_pair, rivola2002_valvetrain_at_speed)
+from _rivola2002_fixtures import table1, values  # noqa: F401 (pytest fixtures)
 
 MODEL = "params/models/rivola2002_12dof.yaml"
 ORDER = ("phi1", "phi2", "phi3", "theta1", "theta2", "theta3", "x7", "x8", "x4", "x6", "x1",
@@ -25,16 +25,6 @@ ORDER = ("phi1", "phi2", "phi3", "theta1", "theta2", "theta3", "x7", "x8", "x4",
 @pytest.fixture(scope="module")
 def model():
     return load_model(resolve(MODEL))
-
-
-@pytest.fixture(scope="module")
-def table1():
-    return load_rivola2002_table1()
-
-
-@pytest.fixture(scope="module")
-def values():
-    return load_table(resolve("params/rivola2002_model.yaml"))
 
 
 def _hand_matrices(t, v, theta_deg):

@@ -12,28 +12,11 @@ import pytest
 
 from machdyn.elements._tables import build_tables, table_integral
 from machdyn.elements.hertz import palmgren_line_deflection
-from machdyn.params import load_table
-from machdyn.paths import resolve
-from machdyn.studies import (belt_span_stiffness, derive_12dof, load_rivola2002_bench,
-                             load_rivola2002_table1, palmgren_parallel_deflection,
+from machdyn.studies import (belt_span_stiffness, load_rivola2002_bench,
+                             palmgren_parallel_deflection,
                              rivola2002_cam_pair)
+from _rivola2002_fixtures import table1, values, derived  # noqa: F401 (pytest fixtures)
 
-MODEL_FILE = "params/rivola2002_model.yaml"
-
-
-@pytest.fixture(scope="module")
-def table1():
-    return load_rivola2002_table1()
-
-
-@pytest.fixture(scope="module")
-def values():
-    return load_table(resolve(MODEL_FILE))
-
-
-@pytest.fixture(scope="module")
-def derived(table1, values):
-    return derive_12dof(table1, values)
 
 
 def _rigid_valve(table1, values, rpm):

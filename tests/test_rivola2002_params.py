@@ -23,8 +23,9 @@ import scipy.linalg as sl
 from machdyn.errors import MachdynInputError
 from machdyn.params import load_table
 from machdyn.paths import resolve
-from machdyn.studies import (RockerStiffness, load_rivola2002_bench, load_rivola2002_lift_law,
-                             load_rivola2002_table1, rivola2002_cam_pair)
+from machdyn.studies import (RockerStiffness, load_rivola2002_lift_law,
+                             rivola2002_cam_pair)
+from _rivola2002_fixtures import table1, bench  # noqa: F401 (pytest fixtures)
 
 # ------------------------------------------------------------------ the damage rule
 _DELETED = re.compile(r"[0-4\-−×^·]")
@@ -186,16 +187,6 @@ def test_damage_rule_reproduces_the_checked_examples():
     assert damage("pp. 699–704") == "pp. 699 7"
     assert damage("6500") == "65" and damage("1500") == "5" and damage("10000") == ""
     assert render(8.2e-5, 1, True) == "8.2 ×10^-5" and damage("8.2 ×10^-5") == "8. 5"
-
-
-@pytest.fixture(scope="module")
-def table1():
-    return load_rivola2002_table1()
-
-
-@pytest.fixture(scope="module")
-def bench():
-    return load_rivola2002_bench()
 
 
 def test_every_table1_value_is_an_admissible_reading(table1):

@@ -13,10 +13,10 @@ from scipy import linalg
 
 from machdyn.elements.hertz import palmgren_line_deflection
 from machdyn.models import load_model, modal_analysis, simulate
-from machdyn.params import load_table
 from machdyn.paths import resolve
-from machdyn.studies import (load_rivola2002_table1, rivola2002_cam_pair,
+from machdyn.studies import (rivola2002_cam_pair,
                              rivola2002_valvetrain_at_speed)
+from _rivola2002_fixtures import table1, values  # noqa: F401 (pytest fixtures)
 
 MODEL = "params/models/rivola2002_valvetrain.yaml"
 
@@ -24,16 +24,6 @@ MODEL = "params/models/rivola2002_valvetrain.yaml"
 @pytest.fixture(scope="module")
 def model():
     return load_model(resolve(MODEL))
-
-
-@pytest.fixture(scope="module")
-def table1():
-    return load_rivola2002_table1()
-
-
-@pytest.fixture(scope="module")
-def values():
-    return load_table(resolve("params/rivola2002_model.yaml"))
 
 
 def _k0(table1, sym):
