@@ -230,3 +230,24 @@ def test_effective_sample_size_predicts_spread_of_the_mean():
     lo, hi = stats.chi2.ppf([0.0005, 0.9995], m - 1) / (m - 1)
     # + 10 % for the spread of the n_eff estimate itself
     assert 0.9 * lo < var_means / predicted < 1.1 * hi
+
+
+def test_rotating_inputs_repeat_at_the_cycle_modulo_whole_turns():
+    # paper 2's motor pulley turns twice per camshaft revolution (constant speed): its angle
+    # grows, but the machine repeats. Half a turn per cycle more does not repeat; a linear
+    # drift of a translational input does not either.
+    from machdyn.diagnose._diagnose import _check_periodic
+    from machdyn.errors import MachdynInputError
+    from machdyn.models.laws import ConstantSpeedLaw
+    from machdyn.models.model import Dof, Input, Model
+    f_cycle = 6500.0 / 60.0
+
+    def model(kind, turns_per_cycle):
+        law = ConstantSpeedLaw(2 * np.pi * f_cycle * turns_per_cycle, 0.3)
+        return Model("m", (Dof("x", "translational", 1.0),), inputs=(Input("phi0", kind, law),))
+
+    _check_periodic(model("rotational", 2.0), f_cycle, None)
+    _check_periodic(model("rotational", 1.0), f_cycle, None)
+    for kind, turns in (("rotational", 2.5), ("translational", 2.0)):
+        with pytest.raises(MachdynInputError, match="does not repeat"):
+            _check_periodic(model(kind, turns), f_cycle, None)

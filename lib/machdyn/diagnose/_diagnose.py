@@ -141,16 +141,27 @@ def _cycle_frequency(recording, cycles_per_rev):
 
 
 def _check_periodic(model, f_cycle, recording):
-    """The model's inputs must repeat at the recording's cycle (same speed)."""
+    """The model's inputs must repeat at the recording's cycle (same speed).
+
+    A rotational input repeats when its angle advances by a whole number of turns per cycle
+    (a shaft at constant speed, or geared to the cycle: paper 2's motor pulley turns twice
+    per camshaft revolution); any other input must return to the same value.
+    """
     period = 1.0 / f_cycle
     t = np.linspace(period, 2 * period, 257)
-    laws = [(i.id, i.law) for i in model.inputs]
-    laws += [(e.id, e.params["law"]) for e in model.elements if e.type == "external_force"]
-    for lid, law in laws:
+    laws = [(i.id, i.law, i.kind == "rotational") for i in model.inputs]
+    laws += [(e.id, e.params["law"], False) for e in model.elements
+             if e.type == "external_force"]
+    for lid, law, rotational in laws:
         x1 = np.asarray(law.evaluate(t)[0], float)
         x2 = np.asarray(law.evaluate(t + period)[0], float)
         span = max(float(np.ptp(x1)), float(np.max(np.abs(x1))), 1e-300)
-        if np.max(np.abs(x2 - x1)) > 1e-3 * span:
+        d = x2 - x1
+        if rotational:
+            turns = np.round(np.mean(d) / (2 * np.pi))
+            d = d - 2 * np.pi * turns
+            span = max(span if turns == 0 else 2 * np.pi, 1e-300)
+        if np.max(np.abs(d)) > 1e-3 * span:
             raise MachdynInputError(
                 f"model input '{lid}' does not repeat at the recording's cycle "
                 f"({f_cycle:.6g} cycles/s, {60 * f_cycle:.6g} rpm): the model runs at another speed",
