@@ -238,7 +238,7 @@ def test_fd_stability_limit_of_a_damped_mode(zeta, limit):
     # 0.25 / (2 zeta Omega)) lie far inside it (paper 1's model: zeta = 0.30 for its top mode,
     # Omega dt = 0.17 at the automatic 16.7 us step, the scheme's limit 1.13): its step is
     # set by accuracy, not stability (benchmarks/README.md).
-    from machdyn.integrators.fd_kernel import channel_count, work_buffer
+    from machdyn.integrators.fd_kernel import channel_count, implicit_damping_matrix, work_buffer
     assert _characteristic_limit(zeta) == pytest.approx(limit, abs=0.01)
     k, m = 1.0e4, 1.0
     om = np.sqrt(k / m)
@@ -254,6 +254,8 @@ def test_fd_stability_limit_of_a_damped_mode(zeta, limit):
         out = np.zeros((n, channel_count(1, 0, 1, 1)))
         w0 = np.array([1e-3])
         fd_kernel(dt, n, 1, cm.mass, w0, np.zeros(1), xin, vin, np.zeros_like(xin),
-                  np.zeros((0, n + 1)), *cm.arrays, out, work_buffer(1, 0, 1, 1, 0))
+                  np.zeros((0, n + 1)), *cm.fd_arrays,
+                  implicit_damping_matrix(cm.mass, cm.imp_ab, cm.imp_c, cm.imp_dofs, dt),
+                  out, work_buffer(1, 0, 1, 1, 0))
         grew = not np.all(np.abs(out[-200:, 0]) <= 1.0)   # 1000x the initial 1 mm (or inf/nan)
         assert grew == grows, (zeta, x, out[-1, 0])
