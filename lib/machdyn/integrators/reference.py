@@ -29,6 +29,10 @@ __all__ = ["integrate_reference"]
 
 _ASSEMBLE = assemble_forces.py_func
 _ENDPOINT = endpoint_state.py_func
+#: hair steps (of ``_nudge``) a stuck member may be held past a located stick -> slip root
+_MAX_HAIRS = 64
+#: friction switches in a row at one instant before the integration gives up (chattering)
+_MAX_STALLED_SWITCHES = 50
 
 
 class _System:
@@ -48,8 +52,23 @@ class _System:
         self.F = np.zeros(self.n_el)
         self.state = np.zeros(self.n_el)
         self.cap = np.zeros(self.n_el)
+        self._memo_t = None
+        self._memo = None
 
     def inputs(self, t):
+        """Input positions, velocities, accelerations and external forces at time t.
+
+        The last time's values are kept: solve_ivp evaluates the right-hand side and the
+        event functions at the same time several times, and a cam law costs far more than
+        the force assembly.
+        """
+        if t == self._memo_t:
+            return self._memo
+        self._memo = self._inputs(t)
+        self._memo_t = t
+        return self._memo
+
+    def _inputs(self, t):
         tt = np.array([t])
         xin = np.zeros(max(self.n_in, 1))
         vin = np.zeros(max(self.n_in, 1))
@@ -128,7 +147,7 @@ class _System:
         b = cm.eb_idx[e]
         v = y[self.n + b]
         if cm.ea_kind[e] == B.END_INPUT:
-            v -= self.laws[cm.ea_idx[e]].evaluate(np.array([t]))[1][0]
+            v -= self.inputs(t)[1][cm.ea_idx[e]]
         return v
 
 
@@ -219,6 +238,7 @@ def integrate_reference(cm, times_s, *, method="LSODA", rtol=1e-9, atol=None, ma
     t0 = float(times[0])
     t_end = float(times[-1])
     n_switch = 0
+    stalled = 0
     kwargs = {} if max_step is None else {"max_step": max_step}
     while True:
         # a segment may start with a stuck element already over capacity (e.g. right after a
@@ -262,6 +282,17 @@ def integrate_reference(cm, times_s, *, method="LSODA", rtol=1e-9, atol=None, ma
         n_switch += 1
         if md[e] == 0:
             d = sys.evaluate(t_sw, y, md)
+            # the located root may sit a rounding error before the crossing (holding force
+            # still within capacity): slipping from there would turn the member the wrong
+            # way and stick it again at the same instant, forever (issue 13, a mode on the
+            # friction dof). Stay stuck a hair longer until the holding force is over.
+            k_hair = 0
+            while abs(d["hold"][e]) <= d["cap"][e] and k_hair < _MAX_HAIRS:
+                t_h = _nudge(t_sw)
+                y = _advance(y, t_sw, t_h, md)
+                t_sw = t_h
+                d = sys.evaluate(t_sw, y, md)
+                k_hair += 1
             modes[e] = int(-np.sign(d["hold"][e]))
         else:
             b = cm.eb_idx[e]
@@ -273,6 +304,10 @@ def integrate_reference(cm, times_s, *, method="LSODA", rtol=1e-9, atol=None, ma
             trial[e] = 0
             d = sys.evaluate(t_sw, y, trial)
             modes[e] = 0 if abs(d["hold"][e]) <= d["cap"][e] else int(-np.sign(d["hold"][e]))
+        stalled = stalled + 1 if t_sw <= t0 else 0
+        if stalled > _MAX_STALLED_SWITCHES:
+            raise RuntimeError(f"friction element {e} switched {stalled} times at t = {t_sw!r} "
+                               "without advancing: stick-slip chattering at one instant")
         t0 = t_sw
         if modes[e] == md[e]:
             # event at a boundary where nothing changes (e.g. located exactly at a contact

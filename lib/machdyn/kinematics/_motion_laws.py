@@ -67,6 +67,9 @@ class MotionLaw:
     def __init__(self, name: str, segments=None, polynomial=None, harmonic=None):
         self.name = name
         self._poly = None if polynomial is None else np.asarray(polynomial, float)
+        # derivative coefficients once (the reference integrator evaluates a law per step)
+        self._poly_ders = None if polynomial is None else tuple(
+            np.polynomial.polynomial.polyder(self._poly, k) for k in (1, 2, 3))
         self._harmonic = harmonic
         self._segments = None
         if segments is not None:
@@ -102,9 +105,10 @@ class MotionLaw:
             c = self._poly                       # s = sum c_k u^k
             pw = np.polynomial.polynomial
             s = pw.polyval(uc, c)
-            s1 = pw.polyval(uc, pw.polyder(c, 1))
-            s2 = pw.polyval(uc, pw.polyder(c, 2))
-            s3 = pw.polyval(uc, pw.polyder(c, 3))
+            c1, c2, c3 = self._poly_ders
+            s1 = pw.polyval(uc, c1)
+            s2 = pw.polyval(uc, c2)
+            s3 = pw.polyval(uc, c3)
         elif self._harmonic is not None:         # cycloidal
             a = 2.0 * _PI * uc
             s = uc - np.sin(a) / (2.0 * _PI)
