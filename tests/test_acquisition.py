@@ -173,6 +173,19 @@ def test_pink_noise_rms_and_slope():
     assert ratio == pytest.approx(10.0, rel=0.25)
 
 
+@pytest.mark.parametrize("alpha", [0.0, 2.0])
+def test_coloured_noise_exponent(alpha):
+    # PSD ~ 1/f^alpha: mean PSD in 10-20 Hz over 100-200 Hz is 10^alpha (1 white, 100
+    # brown); 10 s at 25.6 kHz, Welch 2.5 Hz bins; tolerance 25 %. RMS exact.
+    from machdyn.bench._acquisition import _pink
+    fs = 25600.0
+    y = _pink(np.random.default_rng(5), int(10 * fs), 0.3, alpha)
+    assert np.sqrt(np.mean(y ** 2)) == pytest.approx(0.3, rel=1e-12)
+    f, p = sig.welch(y, fs, nperseg=10240)
+    ratio = p[(f >= 10) & (f <= 20)].mean() / p[(f >= 100) & (f <= 200)].mean()
+    assert ratio == pytest.approx(10.0 ** alpha, rel=0.25)
+
+
 def test_effective_noise_rms_of_bench_chain(bench):
     # white 0.02 + 1/f 0.01 + quantisation 0.0043 m/s^2 add in power:
     # sqrt(0.02^2 + 0.01^2 + LSB^2/12) = 0.0228 m/s^2; 25600 samples, tolerance 3 %

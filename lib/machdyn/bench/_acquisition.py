@@ -217,12 +217,26 @@ def _highpass_ss(corner_hz: float):
     return np.array([[-a]]), np.array([[1.0]]), np.array([[-a]]), np.array([[1.0]])
 
 
-def _pink(rng: np.random.Generator, n: int, rms: float) -> np.ndarray:
-    """1/f noise (PSD ~ 1/f from 1/T to fs/2) with realised RMS exactly ``rms``."""
+def _pink(rng: np.random.Generator, n: int, rms: float, alpha: float = 1.0) -> np.ndarray:
+    """Coloured noise, PSD ~ 1/f^alpha from 1/T to fs/2 (no DC), realised RMS exactly ``rms``.
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        Seeded generator (one standard-normal draw per sample).
+    n : int
+        Number of samples.
+    rms : float
+        RMS of the result, unit of the channel (0 gives zeros).
+    alpha : float
+        Spectral exponent (1: pink, 0: white, 2: brown).
+    """
+    if rms <= 0:
+        return np.zeros(n)
     spec = np.fft.rfft(rng.standard_normal(n))
     k = np.arange(spec.size, dtype=float)
     k[0] = np.inf  # no DC
-    x = np.fft.irfft(spec / np.sqrt(k), n)
+    x = np.fft.irfft(spec / (np.sqrt(k) if alpha == 1.0 else k ** (0.5 * alpha)), n)
     x -= x.mean()
     return x * (rms / np.sqrt(np.mean(x * x)))
 

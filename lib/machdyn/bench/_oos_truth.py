@@ -407,18 +407,6 @@ def truth_signal(model, suite: OosSuite, fs_hz: float) -> np.ndarray:
     return CubicSpline(res.time_s, res.coordinate(dof, what))(t0 + np.arange(n) / fs_hz)
 
 
-def _coloured_noise(rng, n, rms, alpha, fs):
-    """Gaussian noise with PSD ~ 1/f^alpha (DC removed), scaled to ``rms``."""
-    if rms <= 0:
-        return np.zeros(n)
-    spec = np.fft.rfft(rng.normal(size=n))
-    fr = np.fft.rfftfreq(n, 1.0 / fs)
-    shape = np.zeros_like(fr)
-    shape[1:] = fr[1:] ** (-alpha / 2.0)
-    x = np.fft.irfft(spec * shape, n)
-    return x * (rms / np.sqrt(np.mean(x * x)))
-
-
 def _cache_key(case, suite, extra) -> str:
     from machdyn.paths import resolve
     h = hashlib.sha256()
@@ -469,6 +457,7 @@ def oos_recording(case: OosCase, suite: OosSuite, *, cache_dir=TRUTH_STORE,
     """
     from machdyn.bench import AcquisitionChain
     from machdyn.bench import quantise
+    from machdyn.bench._acquisition import _pink
     from machdyn.io import Recording
     acq = suite.acquisition
     fs = float(acq["rate_hz"])
@@ -504,7 +493,7 @@ def oos_recording(case: OosCase, suite: OosSuite, *, cache_dir=TRUTH_STORE,
     else:
         noise_rms = eff / float(suite.noise["snr_per_cycle"])
     rng = np.random.default_rng(noise_seed)
-    y = y + _coloured_noise(rng, y.size, noise_rms, float(suite.noise["alpha"]), fs)
+    y = y + _pink(rng, y.size, noise_rms, float(suite.noise["alpha"]))
     t = np.arange(y.size) / fs
     tones = []
     for k, tone in enumerate(case.interference):
