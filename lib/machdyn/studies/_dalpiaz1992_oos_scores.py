@@ -1,0 +1,169 @@
+"""Scores of the diagnosis on the registered out-of-sample suite (issue 13), stored and keyed.
+
+The suite (``params/suites/diagnose_oos_paper1.yaml``) is paper 1's mechanism (Dalpiaz &
+Maggiore 1992) with concealed effects; its recordings are made by
+:mod:`machdyn.bench._oos_truth` from the committed reference-path truths
+(``data/synthetic/oos_paper1``, SYNTHETIC) and scored by
+:func:`machdyn.diagnose._oos_suite.run_oos_case` with the registered rule.
+
+A split's score is expensive (minutes per case), so it is stored in
+``data/synthetic/oos_paper1/scores/<split>_v<version>.json`` together with the git commit
+it was scored at and a **cache key**: the sha256 of
+
+* every file of the diagnoser's source tree ``lib/machdyn/diagnose/**`` (``*.py``),
+* the recording generator (``lib/machdyn/bench/_oos_truth.py``, ``_acquisition.py``),
+* the model file the diagnosis and the truths start from (the suite's ``model``) and the
+  params tables it reads (its ``values:``),
+* the suite file itself, and
+* the stored truths of the split's cases (``<case id>-*.npy`` of the truth store).
+
+A stored score is used only when its key equals the key of the tree now; on a key miss the
+split is scored again (:func:`score_split`). ``python -m machdyn.studies._dalpiaz1992_oos_scores
+--split test`` scores a split and writes the file (one process; progress per case).
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+__all__ = ["SCORE_DIR", "scores_cache_key", "score_file", "load_scores", "score_split",
+           "key_files"]
+
+#: where the split scores are stored (committed)
+SCORE_DIR = "data/synthetic/oos_paper1/scores"
+
+_GENERATOR_FILES = ("lib/machdyn/bench/_oos_truth.py", "lib/machdyn/bench/_acquisition.py")
+
+
+def key_files(suite, split: str) -> list:
+    """The files whose bytes make a split's cache key (repository-relative, sorted per group).
+
+    The truths are those of the split's cases (``<case id>-<key>.npy``).
+    """
+    from machdyn.bench._oos_truth import TRUTH_STORE
+    from machdyn.paths import resolve
+    root = Path(resolve("."))
+    diag = sorted(p.relative_to(root).as_posix() for p in (root / "lib/machdyn/diagnose").rglob("*.py"))
+    ids = {c.id for c in suite.split(split)}
+    truths = sorted(p.relative_to(root).as_posix() for p in (root / TRUTH_STORE).glob("*.npy")
+                    if p.name.rsplit("-", 1)[0] in ids)
+    suite_rel = Path(suite.path).resolve().relative_to(root.resolve()).as_posix()
+    return diag + list(_GENERATOR_FILES) + [suite.model_file] + _model_values(suite) + [suite_rel] + truths
+
+
+def _model_values(suite) -> list:
+    """The params tables the model file reads (its ``values:`` list), repository-relative."""
+    from machdyn.params import load_yaml
+    from machdyn.paths import resolve
+    root = Path(resolve(".")).resolve()
+    mf = Path(resolve(suite.model_file)).resolve()
+    vals = load_yaml(mf).get("values") or []
+    return [(mf.parent / v).resolve().relative_to(root).as_posix() for v in vals]
+
+
+def scores_cache_key(suite, split: str) -> str:
+    """sha256 (hex) over the names and bytes of :func:`key_files` of a split."""
+    from machdyn.paths import resolve
+    h = hashlib.sha256()
+    for rel in key_files(suite, split):
+        h.update(rel.encode() + b"\0")
+        h.update(Path(resolve(rel)).read_bytes())
+    return h.hexdigest()
+
+
+def score_file(suite, split: str) -> Path:
+    from machdyn.paths import resolve
+    return Path(resolve(SCORE_DIR)) / f"{split}_v{suite.version}.json"
+
+
+def _git(*args) -> str:
+    from machdyn.paths import resolve
+    try:
+        return subprocess.run(["git", *args], cwd=resolve("."), capture_output=True, text=True,
+                              check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def _clean(x):
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    if isinstance(x, dict):
+        return {str(k): _clean(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_clean(v) for v in x]
+    if hasattr(x, "item") and not isinstance(x, (str, bytes)):
+        return _clean(x.item())
+    return x
+
+
+def load_scores(suite, split: str, *, require_key: bool = True):
+    """The stored scores of a split, or None if absent, incomplete or (``require_key``) stale."""
+    f = score_file(suite, split)
+    if not f.exists():
+        return None
+    d = json.loads(f.read_text())
+    if not d.get("complete"):
+        return None
+    if require_key and d.get("cache_key") != scores_cache_key(suite, split):
+        return None
+    return d
+
+
+def score_split(suite, split: str = "test", *, case_ids=None, write: bool = True,
+                progress: bool = True, log=print) -> dict:
+    """Score every case of a split (one process, ``jobs=1``), writing after each case.
+
+    The diagnoser is run exactly as committed: the git commit and whether
+    ``lib/machdyn/diagnose`` had uncommitted changes are recorded with the scores.
+    """
+    from machdyn.diagnose._oos_suite import oos_summary, run_oos_case
+    from machdyn.io.atomic import atomic_write_text
+    cases = [c for c in suite.split(split) if case_ids is None or c.id in case_ids]
+    head = _git("rev-parse", "HEAD")
+    dirty = bool(_git("status", "--porcelain", "--", "lib/machdyn/diagnose"))
+    out = {"suite": Path(suite.path).name, "version": suite.version, "split": split,
+           "evidence": "out_of_sample" if split == "test" else "in_sample",
+           "diagnoser_commit": head, "diagnoser_dirty": dirty,
+           "scored_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+           "diagnose_kwargs": {"jobs": 1, "seed": 0}, "complete": False, "cases": []}
+    scores = []
+    for i, c in enumerate(cases):
+        t0 = time.perf_counter()
+        s = run_oos_case(c, suite, jobs=1, seed=0, progress=False)
+        scores.append(s)
+        out["cases"].append(_clean(s.to_dict()))
+        if progress:
+            log(f"[{i + 1}/{len(cases)}] {c.id}: {s.outcome} ({s.verdict}, named {s.named}) "
+                f"{time.perf_counter() - t0:.0f} s", flush=True)
+        if write:
+            atomic_write_text(score_file(suite, split), json.dumps(out, indent=1))
+    out["summary"] = _clean(oos_summary(scores))
+    out["complete"] = case_ids is None
+    # the key is taken after the run: the truths made during it are part of it
+    out["cache_key"] = scores_cache_key(suite, split)
+    if write:
+        atomic_write_text(score_file(suite, split), json.dumps(out, indent=1))
+    return out
+
+
+def _main(argv=None) -> int:
+    import argparse
+    from machdyn.bench._oos_truth import load_oos_suite
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--split", default="test", choices=("test", "dev"))
+    ap.add_argument("--case", action="append", help="only these case ids (not a complete score)")
+    a = ap.parse_args(argv)
+    suite = load_oos_suite()
+    d = score_split(suite, a.split, case_ids=a.case)
+    print(json.dumps(d.get("summary"), indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(_main())
