@@ -13,7 +13,7 @@ from numba import njit
 
 from machdyn.elements import base as B
 from machdyn.elements._tables import table_integral, table_lookup
-from machdyn.elements.friction import coulomb_capacity
+from machdyn.elements.friction import coulomb_capacity, stribeck_slip_magnitude
 from machdyn.elements.gap import gap_penetration, one_sided_penetration
 from machdyn.elements.belt import belt_force
 from machdyn.elements.hertz import hertz_series_force
@@ -370,8 +370,8 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
 
 
 @njit(cache=True, _nrt=False, inline="always")
-def friction_capacity(e, n_kind, has_n_table, has_ratio_table, has_ref, w, v, xin, vin,
-                      el_fp, el_ip, cp_master, cp_table, cp_c0,
+def friction_capacity(e, a_kind, n_kind, has_n_table, has_ratio_table, has_ref, w, v, xin,
+                      vin, ea_idx, eb_idx, el_fp, el_ip, cp_master, cp_table, cp_c0,
                       tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode, F, capacity):
     """Capacity ``mu |N| + Fls`` of the Coulomb friction element ``e`` into ``capacity[e]``.
 
@@ -380,6 +380,12 @@ def friction_capacity(e, n_kind, has_n_table, has_ratio_table, has_ref, w, v, xi
     coordinate s of the tables, -1 none), ``has_n_table``, ``has_ratio_table``, ``has_ref``
     (the normal force follows the force of another element). Called after every other
     element has set its force ``F``.
+
+    ``capacity[e]`` is the static level (what a stuck member can hold): ``mu |N| + Fls``,
+    times ``r`` with the Stribeck option. ``F[e]`` carries the sliding magnitude at the
+    present relative velocity (:func:`machdyn.elements.friction.stribeck_slip_magnitude`;
+    the kinetic level for plain Coulomb) to the integrator's friction step, which then
+    overwrites ``F[e]`` with the force applied. ``a_kind`` (ground or input) is structure.
     """
     normal = el_fp[e, B.FP_N0]
     s = 0.0
@@ -397,7 +403,17 @@ def friction_capacity(e, n_kind, has_n_table, has_ratio_table, has_ref, w, v, xi
             ratio, _ = table_lookup(el_ip[e, B.IP_RATIO_TABLE], s, tab_off, tab_len, tab_x,
                                     tab_y, tab_mode)
         normal += ratio * abs(F[el_ip[e, B.IP_REF_ELEMENT]])
-    capacity[e] = coulomb_capacity(el_fp[e, B.FP_MU], normal, el_fp[e, B.FP_FLS])
+    kinetic = coulomb_capacity(el_fp[e, B.FP_MU], normal, el_fp[e, B.FP_FLS])
+    r = el_fp[e, B.FP_STATIC_RATIO]
+    if r > 0.0:
+        vr = v[eb_idx[e]]
+        if a_kind == B.END_INPUT:
+            vr -= vin[ea_idx[e]]
+        F[e] = stribeck_slip_magnitude(kinetic, r, el_fp[e, B.FP_STRIBECK_V], el_fp[e, B.FP_C], vr)
+        capacity[e] = r * kinetic
+    else:
+        F[e] = kinetic
+        capacity[e] = kinetic
 
 
 @njit(cache=True, _nrt=False, inline="always")
@@ -481,8 +497,9 @@ def assemble_forces(w, v, xin, vin, fext,
             continue
         nt = el_ip[e, B.IP_N_TABLE] >= 0
         rt = el_ip[e, B.IP_RATIO_TABLE] >= 0
-        friction_capacity(e, el_ip[e, B.IP_N_COORD_KIND], nt, rt,
-                          el_ip[e, B.IP_REF_ELEMENT] >= 0, w, v, xin, vin, el_fp, el_ip,
+        friction_capacity(e, ea_kind[e], el_ip[e, B.IP_N_COORD_KIND], nt, rt,
+                          el_ip[e, B.IP_REF_ELEMENT] >= 0, w, v, xin, vin, ea_idx, eb_idx,
+                          el_fp, el_ip,
                           cp_master, cp_table, cp_c0, tab_off, tab_len, tab_x, tab_y, tab_z,
                           tab_mode, F, capacity)
     return p_ext, p_diss, p_par, energy

@@ -104,6 +104,10 @@ FP_RA = 20          #: belt: pulley radius of a [m]
 FP_RB = 21          #: belt: pulley radius of b [m]
 FP_K2 = 22          #: nonlinear spring: k2 [N/m^2] (k1 in FP_K)
 FP_K3 = 23          #: nonlinear spring: k3 [N/m^3]
+FP_STATIC_RATIO = 22  #: friction (Stribeck): static over kinetic level r = Fs/Fc (0: Coulomb)
+                      #: (column shared with the nonlinear spring's k2: one meaning per type)
+FP_STRIBECK_V = 23    #: friction (Stribeck): Stribeck velocity v_s [m/s] (shared with k3)
+                      #: friction's viscous coefficient c_v [N s/m] is FP_C
 FP_STAB = 24        #: stability scale: impact penetration / spring deflection of the tangent [m]
 N_FLOAT = 25
 

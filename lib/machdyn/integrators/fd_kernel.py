@@ -38,7 +38,7 @@ from numba import njit
 
 from machdyn.elements import base as B
 from machdyn.elements.assembly import assemble_forces, coupled_outputs
-from machdyn.elements.friction import coulomb_step_force
+from machdyn.elements.friction import friction_step_force
 
 __all__ = ["fd_kernel", "channel_count", "work_buffer", "WORK_ROWS"]
 
@@ -90,8 +90,10 @@ def friction_step(e, a_kind, k, dt, dt2, inv2dt, mass, w, wm1, v, in_v, ea_idx, 
     """Coulomb friction element ``e`` with stick in step ``k`` (the scheme's stick rule).
 
     The next backward-difference velocity of the member ``b`` is affine in the friction
-    force (slope ``1.5 dt / m``); :func:`coulomb_step_force` applies the force that makes it
-    zero if within the capacity ``cap[e]`` (stick), else the saturated kinetic force.
+    force (slope ``1.5 dt / m``); :func:`friction_step_force` applies the force that makes it
+    zero if within the static capacity ``cap[e]`` (stick), else the sliding force of
+    magnitude ``F[e]`` (set by the assembly: the kinetic level, or the Stribeck curve at the
+    present velocity).
     ``a_kind`` (ground or input) is the element's structure. Returns ``p_d`` with the
     dissipated power of the friction added [W].
     """
@@ -104,7 +106,7 @@ def friction_step(e, a_kind, k, dt, dt2, inv2dt, mass, w, wm1, v, in_v, ea_idx, 
         va_now = in_v[ea_idx[e], k]
     w_free = 2.0 * w[b] - wm1[b] + dt2 * Q[b] / m
     v_free = (3.0 * w_free - 4.0 * w[b] + wm1[b]) * inv2dt - va_next
-    ff, stick = coulomb_step_force(v_free, 1.5 * dt / m, cap[e])
+    ff, stick = friction_step_force(v_free, 1.5 * dt / m, cap[e], F[e])
     Q[b] += ff
     if a_kind == B.END_INPUT:
         R[ea_idx[e]] -= ff

@@ -111,7 +111,9 @@ class _System:
             if modes[e] == 0:
                 ff = required
             else:
-                ff = -modes[e] * self.cap[e]
+                # sliding magnitude left in F[e] by the assembly (the kinetic level, or the
+                # Stribeck curve at this velocity); the static level cap[e] decides stick
+                ff = -modes[e] * F[e]
             Q[b] += ff
             if base_in:
                 R[cm.ea_idx[e]] -= ff

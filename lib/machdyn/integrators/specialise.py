@@ -183,13 +183,13 @@ def kernel_source(key) -> str:
         else:
             _, a_kind, n_kind, has_n, has_r, has_ref = el
             funcs.append(_bound(assembly.friction_capacity, f"friction_capacity_{e}", e=e,
-                                n_kind=n_kind, has_n_table=has_n, has_ratio_table=has_r,
+                                a_kind=a_kind, n_kind=n_kind, has_n_table=has_n, has_ratio_table=has_r,
                                 has_ref=has_ref))
             funcs.append(_bound(generic.friction_step, f"friction_step_{e}", e=e,
                                 a_kind=a_kind))
             funcs.append(_bound(generic.friction_start, f"friction_start_{e}", e=e,
                                 a_kind=a_kind))
-            caps.append(f"    friction_capacity_{e}(w, v, xin, vin, el_fp, el_ip,\n"
+            caps.append(f"    friction_capacity_{e}(w, v, xin, vin, ea_idx, eb_idx, el_fp, el_ip,\n"
                         f"        {_TABS}, F, capacity)")
             fric.append(f"    p_d = friction_step_{e}(k, dt, dt2, inv2dt, mass, w, wm1, v, "
                         f"in_v, ea_idx,\n        eb_idx, Q, R, F, state, cap, p_d)")

@@ -33,7 +33,8 @@ _ELEMENT_KEYS = {
     "spring_damper": ("stiffness", "damping", "damping_q", "offset", "preload"),
     "gap_contact": ("clearance_total", "stiffness", "damping", "damping_q", "hertz",
                     "squeeze_film", "side", "clearance"),
-    "coulomb_friction": ("mu", "seal_force", "normal_force", "normal_from", "normal_ratio"),
+    "coulomb_friction": ("mu", "seal_force", "normal_force", "normal_from", "normal_ratio",
+                         "stribeck"),
     "external_force": ("law",),
     "impact": ("side", "clearance", "stiffness", "exponent", "damping", "penetration_depth",
                "damping_q", "stability_force"),
@@ -71,6 +72,22 @@ def _check_keys(ctx, obj, required, optional, field, what):
         if key not in obj or obj[key] is None:
             raise ctx.err(f"missing value for required {what} key '{key}'", f"{pre}{key}",
                           f"add '{key}:' with a value (see docs/model-format.md)")
+
+
+def _stribeck_params(ctx, node, field):
+    """The Stribeck option of a friction element: ``{static_over_kinetic, velocity[, viscous]}``."""
+    keys = {"static_over_kinetic", "velocity", "viscous"}
+    if not isinstance(node, dict) or not {"static_over_kinetic", "velocity"} <= set(node) \
+            or set(node) - keys:
+        raise ctx.err(f"stribeck must be a mapping of {sorted(keys)}", field,
+                      "write stribeck: {static_over_kinetic: 1.5, velocity: {value: 20, "
+                      "unit: mm/s}, viscous: {value: 0, unit: N*s/m}}")
+    st = {"static_over_kinetic": _quantity(ctx, node["static_over_kinetic"], "dimensionless",
+                                           f"{field}.static_over_kinetic"),
+          "velocity": _quantity(ctx, node["velocity"], "velocity", f"{field}.velocity")}
+    if node.get("viscous") is not None:
+        st["viscous"] = _quantity(ctx, node["viscous"], "damping", f"{field}.viscous")
+    return MappingProxyType(st)
 
 
 def _quantity(ctx, node, dimension, field, allow_table=False):
@@ -462,6 +479,8 @@ def _element(ctx, node, i, parts, all_ids):
         if node.get("normal_ratio") is not None:
             p["normal_ratio"] = _quantity(ctx, node["normal_ratio"], "dimensionless",
                                           f"{f}.normal_ratio", allow_table=True)
+        if node.get("stribeck") is not None:
+            p["stribeck"] = _stribeck_params(ctx, node["stribeck"], f"{f}.stribeck")
     if typ == "external_force":
         p["law"] = _law(ctx, node["law"], _FORCE_DIM[kind], f"{f}.law")
     if typ == "impact":

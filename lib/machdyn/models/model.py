@@ -10,6 +10,7 @@ re-simulate). :meth:`Model.compile` turns a model into the flat arrays of
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
@@ -36,7 +37,7 @@ ELEMENT_PARAMS = {
                     "damping_q": False, "hertz": False, "squeeze_film": False,
                     "side": False, "clearance": False},
     "coulomb_friction": {"mu": True, "seal_force": False, "normal_force": False,
-                         "normal_from": False, "normal_ratio": False},
+                         "normal_from": False, "normal_ratio": False, "stribeck": False},
     "external_force": {"law": True},
     "impact": {"side": True, "stiffness": True, "clearance": False, "exponent": False,
                "damping": False, "penetration_depth": False, "damping_q": False,
@@ -537,6 +538,17 @@ class Model:
                     raise MachdynInputError(
                         f"friction '{e.id}' must act between ground or an input (a) and a dof (b)",
                         file=src, field=f"{f}.between", fix="write between: [ground, <dof id>]")
+                st = e.params.get("stribeck")
+                if st is not None:
+                    r, vs = float(st["static_over_kinetic"]), float(st["velocity"])
+                    cv = float(st.get("viscous") or 0.0)
+                    if not (r >= 1.0 and vs > 0.0 and cv >= 0.0 and math.isfinite(r * vs * cv)):
+                        raise MachdynInputError(
+                            f"friction '{e.id}': Stribeck curve needs static_over_kinetic >= 1, "
+                            f"velocity > 0 and viscous >= 0 (got {r}, {vs} m/s, {cv} N s/m)",
+                            file=src, field=f"{f}.stribeck",
+                            fix="give the static over kinetic level (>= 1), the Stribeck "
+                                "velocity in m/s (> 0) and the viscous coefficient (>= 0)")
                 ref = e.params.get("normal_from")
                 if ref is not None and ref not in el_ids:
                     raise MachdynInputError(f"normal_from refers to unknown element '{ref}'",
@@ -716,6 +728,11 @@ class CompiledModel:
             elif el.type == "coulomb_friction":
                 fp[e, B.FP_MU] = float(p["mu"])
                 fp[e, B.FP_FLS] = float(p.get("seal_force") or 0.0)
+                st = p.get("stribeck")
+                if st is not None:
+                    fp[e, B.FP_STATIC_RATIO] = float(st["static_over_kinetic"])
+                    fp[e, B.FP_STRIBECK_V] = float(st["velocity"])
+                    fp[e, B.FP_C] = float(st.get("viscous") or 0.0)
                 over = None
                 for key in ("normal_force", "normal_ratio"):
                     if isinstance(p.get(key), PositionTable):
