@@ -152,3 +152,23 @@ def test_scoring_rule_as_registered(suite):
     off = suite.case("test_null_damping_off")
     assert classify(off, "missing_physics", "damping_change") == "correct"
     assert classify(off, "missing_physics", "stiffness_change") == "wrong"
+
+
+def test_stribeck_effect_is_the_cores_stribeck_friction(suite):
+    # the truth's guide friction gets the core's Stribeck option (no hypothesis class);
+    # the compiled columns carry r and v_s, and the base model keeps plain Coulomb
+    from machdyn.elements import base as B
+    c = suite.case("test_stribeck_heavier")
+    truth = oos.truth_model(c, suite)
+    st = truth.element("guide_friction").params["stribeck"]
+    assert st["static_over_kinetic"] == 2.0 and st["velocity"] == 0.01
+    cm = truth.compile()
+    e = [el.id for el in truth.elements].index("guide_friction")
+    assert cm.el_fp[e, B.FP_STATIC_RATIO] == 2.0 and cm.el_fp[e, B.FP_STRIBECK_V] == 0.01
+    base = oos.base_model(c, suite)
+    assert base.element("guide_friction").params.get("stribeck") is None
+    assert oos.base_model(suite.case("dev_stribeck_guide"), suite).elements != truth.elements
+    bad = oos.truth_model(suite.case("dev_null_a"), suite)
+    with pytest.raises(MachdynInputError, match="friction element"):
+        oos._effect_stribeck_friction(bad, {"on": "x2", "static_over_kinetic": 2.0,
+                                            "stribeck_velocity_m_s": 0.01})

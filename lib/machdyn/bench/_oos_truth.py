@@ -306,10 +306,21 @@ def _effect_cubic_spring(m, e):
 
 
 def _effect_stribeck_friction(m, e):
-    raise NotGeneratable("Stribeck friction needs a friction element with a velocity-"
-                         "dependent capacity, which the model core does not have yet",
-                         field="effects.stribeck_friction",
-                         fix="add a Stribeck law to machdyn.elements.friction")
+    """The friction on dof ``on`` follows a Stribeck curve instead of plain Coulomb.
+
+    The friction element acting on the dof (paper 1: the guide's ``mu N + Fls``) gets the
+    core's Stribeck option (``docs/model-format.md``): static level ``static_over_kinetic``
+    times the kinetic one, falling to it over ``stribeck_velocity_m_s``; no viscous term.
+    """
+    from types import MappingProxyType
+    els = [el for el in m.elements if el.type == "coulomb_friction" and el.b == e["on"]]
+    if len(els) != 1:
+        raise MachdynInputError(f"stribeck_friction needs one friction element on {e['on']!r}, "
+                                f"found {len(els)}", field="effects.stribeck_friction.on",
+                                fix="name a dof that carries exactly one coulomb_friction")
+    return m.with_params(els[0].id, stribeck=MappingProxyType({
+        "static_over_kinetic": float(e["static_over_kinetic"]),
+        "velocity": float(e["stribeck_velocity_m_s"]), "viscous": 0.0}))
 
 
 #: registered effect kind -> model edit ``(model, effect dict) -> Model``
