@@ -172,3 +172,40 @@ def test_stribeck_effect_is_the_cores_stribeck_friction(suite):
     with pytest.raises(MachdynInputError, match="friction element"):
         oos._effect_stribeck_friction(bad, {"on": "x2", "static_over_kinetic": 2.0,
                                             "stribeck_velocity_m_s": 0.01})
+
+
+def test_stored_truths_match_their_manifest(tmp_path):
+    man = oos.check_truth_manifest()
+    assert man, "no stored truth"
+    # the check fails on a changed byte and on a file the manifest does not list
+    import shutil
+    from machdyn.paths import resolve
+    store = tmp_path / "store"
+    shutil.copytree(resolve(oos.TRUTH_STORE), store, ignore=shutil.ignore_patterns("scores"))
+    name = sorted(man)[0]
+    b = bytearray((store / name).read_bytes())
+    b[-1] ^= 1
+    (store / name).write_bytes(bytes(b))
+    with pytest.raises(MachdynInputError, match="sha256"):
+        oos.check_truth_manifest(store)
+    (store / name).write_bytes(bytes(b[:-1]) + bytes([b[-1] ^ 1]))
+    oos.check_truth_manifest(store)
+    (store / "extra-0.npy").write_bytes(b"x")
+    with pytest.raises(MachdynInputError, match="differ"):
+        oos.check_truth_manifest(store)
+
+
+@pytest.mark.slow
+def test_regenerated_truth_equals_the_stored_one(suite):
+    """The cheapest stored case (test_backlash_g2: paper 1's structure, no new dof) made again
+    by the reference path equals the committed truth (slow: 3 cycles of solve_ivp)."""
+    c = suite.case("test_backlash_g2")
+    key = oos._cache_key(c, suite, {"pert_seed": c.seed})
+    from machdyn.paths import resolve
+    stored = resolve(oos.TRUTH_STORE) / f"{c.id}-{key}.npy"
+    assert stored.exists()
+    fresh = oos.truth_signal(oos.truth_model(c, suite), suite,
+                             suite.acquisition["rate_hz"] * oos._FS_SIM_FACTOR)
+    ref = np.load(stored).astype(float)
+    np.testing.assert_allclose(fresh.astype(np.float32), ref, rtol=0,
+                               atol=1e-6 * np.max(np.abs(ref)))

@@ -38,7 +38,8 @@ from machdyn.models.laws import Law
 
 __all__ = ["OOS_SUITE_FILE", "OosCase", "OosSuite", "load_oos_suite", "base_model", "truth_model",
            "truth_signal", "oos_recording", "null_case", "store_truths", "TRUTH_STORE",
-           "EFFECT_KINDS", "NotGeneratable"]
+           "EFFECT_KINDS", "NotGeneratable", "write_truth_manifest", "check_truth_manifest",
+           "TRUTH_MANIFEST"]
 
 OOS_SUITE_FILE = "params/suites/diagnose_oos_paper1.yaml"
 #: simulation output rate of the truth, Hz (the chain decimates it to the recording rate)
@@ -451,8 +452,51 @@ def _cached_truth(model, case, suite, fs_sim, cache_dir, key_extra):
     return y
 
 
-#: where the reference-path truths are stored (committed data: ~60 s of solve_ivp per cycle)
+#: where the reference-path truths are stored (committed data: ~10-15 s of solve_ivp per cycle)
 TRUTH_STORE = "data/synthetic/oos_paper1"
+#: sha256 of every stored truth (``{file name: sha256}``), next to them
+TRUTH_MANIFEST = "manifest.json"
+
+
+def _sha256(path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def write_truth_manifest(store=TRUTH_STORE) -> dict:
+    """Write ``manifest.json`` (sha256 of every ``*.npy`` truth of the store), atomically."""
+    from machdyn.io.atomic import atomic_write_text
+    from machdyn.paths import resolve
+    d = Path(resolve(store))
+    man = {p.name: _sha256(p) for p in sorted(d.glob("*.npy"))}
+    atomic_write_text(d / TRUTH_MANIFEST, json.dumps(man, indent=1, sort_keys=True) + "\n")
+    return man
+
+
+def check_truth_manifest(store=TRUTH_STORE) -> dict:
+    """The manifest, after checking that it lists exactly the stored truths with their sha256.
+
+    Raises
+    ------
+    MachdynInputError
+        A truth missing from the manifest, a listed file missing, or a sha256 mismatch.
+    """
+    from machdyn.paths import resolve
+    d = Path(resolve(store))
+    mf = d / TRUTH_MANIFEST
+    if not mf.exists():
+        raise MachdynInputError("no truth manifest", file=str(mf), field="(file)",
+                                fix="run machdyn.bench._oos_truth.write_truth_manifest()")
+    man = json.loads(mf.read_text())
+    files = {p.name for p in d.glob("*.npy")}
+    if set(man) != files:
+        raise MachdynInputError(f"manifest and store differ: {sorted(set(man) ^ files)}",
+                                file=str(mf), field="(keys)",
+                                fix="regenerate the manifest after adding truths")
+    for name, sha in man.items():
+        if _sha256(d / name) != sha:
+            raise MachdynInputError(f"sha256 of {name} is not the manifest's", file=str(mf),
+                                    field=name, fix="restore the committed truth (git checkout)")
+    return man
 
 
 def oos_recording(case: OosCase, suite: OosSuite, *, cache_dir=TRUTH_STORE,
