@@ -209,3 +209,24 @@ def test_regenerated_truth_equals_the_stored_one(suite):
     ref = np.load(stored).astype(float)
     np.testing.assert_allclose(fresh.astype(np.float32), ref, rtol=0,
                                atol=1e-6 * np.max(np.abs(ref)))
+
+
+@pytest.mark.slow
+def test_reference_path_passes_the_410hz_stick_slip_instant(suite, monkeypatch):
+    """dev_mode_410hz: a resonator on the friction dof y3. The reference path used to
+    switch stick <-> slip forever at t = 3.6228 s (the located stick -> slip root sat a
+    rounding error before the crossing); it now crosses in a few switches. With the hair
+    step disabled the stall guard raises instead of looping (the fix is what passes)."""
+    import machdyn.integrators.reference as R
+    from machdyn.models import simulate
+    c = suite.case("dev_mode_410hz")
+    m = oos.truth_model(c, suite)
+    t0 = suite.settle_cycles / (oos._cycle_omega(m) / (2 * math.pi))
+    state = simulate(m, t0, output_rate_hz=40000.0, state_times_s=[t0]).info["states"][0]
+    res = simulate(m, t0 + 0.03, method="reference", initial_state=state,
+                   output_rate_hz=40000.0, rtol=1e-9)
+    assert res.info["n_switches"] < 20
+    monkeypatch.setattr(R, "_MAX_HAIRS", 0)
+    with pytest.raises(RuntimeError, match="without advancing"):
+        simulate(m, t0 + 0.03, method="reference", initial_state=state,
+                 output_rate_hz=40000.0, rtol=1e-9)

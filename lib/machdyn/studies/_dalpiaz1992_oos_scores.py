@@ -32,7 +32,7 @@ import time
 from pathlib import Path
 
 __all__ = ["SCORE_DIR", "scores_cache_key", "score_file", "load_scores", "score_split",
-           "key_files"]
+           "key_files", "clopper_pearson", "confusion_counts", "truth_effect"]
 
 #: where the split scores are stored (committed)
 SCORE_DIR = "data/synthetic/oos_paper1/scores"
@@ -150,6 +150,54 @@ def score_split(suite, split: str = "test", *, case_ids=None, write: bool = True
     if write:
         atomic_write_text(score_file(suite, split), json.dumps(out, indent=1))
     return out
+
+
+def clopper_pearson(k: int, n: int, confidence: float = 0.95) -> tuple:
+    """Exact (Clopper-Pearson) two-sided interval of a binomial rate ``k / n``.
+
+    ``lower = Beta^-1(a/2; k, n-k+1)``, ``upper = Beta^-1(1-a/2; k+1, n-k)`` (Clopper &
+    Pearson 1934, Biometrika 26, 404), with ``lower = 0`` for ``k = 0`` and ``upper = 1``
+    for ``k = n``. E.g. 0 false alarms in 300 nulls: upper bound 1.22 %.
+    """
+    from scipy.stats import beta
+    if not (0 <= k <= n and n > 0):
+        raise ValueError(f"need 0 <= k <= n, n > 0 (got k={k}, n={n})")
+    a = 1.0 - confidence
+    lo = 0.0 if k == 0 else float(beta.ppf(a / 2, k, n - k + 1))
+    hi = 1.0 if k == n else float(beta.ppf(1 - a / 2, k + 1, n - k))
+    return lo, hi
+
+
+def truth_effect(case) -> str:
+    """Row label of a case in the confusion matrix: its accepted names, or ``none`` (nulls)."""
+    if case.is_null and not case.accept:
+        return "none"
+    return "+".join(case.accept) if case.accept else "none"
+
+
+def confusion_counts(suite, cases_scored) -> tuple:
+    """Counts of (truth effect, named effect) over scored cases (dicts of a score file).
+
+    The named label is the effect named (``missing_physics``), ``ambiguous(a|b)``,
+    ``no mismatch``, or the outcome for cases without an answer (``not_generated``,
+    ``failed``). Returns ``(rows, cols, counts)`` with ``counts[i][j]`` an int.
+    """
+    pairs = []
+    for d in cases_scored:
+        c = suite.case(d["case"])
+        if d["verdict"] == "missing_physics":
+            named = d["named"]
+        elif d["verdict"] == "ambiguous":
+            named = "ambiguous(" + "|".join(d.get("tied") or ()) + ")"
+        elif d["verdict"] == "no_significant_mismatch":
+            named = "no mismatch"
+        else:
+            named = d["outcome"] if d["outcome"] in ("not_generated", "failed") else d["verdict"]
+        pairs.append((truth_effect(c), named))
+    rows = sorted({r for r, _ in pairs})
+    cols = sorted({c for _, c in pairs})
+    counts = [[sum(p == (r, c) for p in pairs) for c in cols] for r in rows]
+    return rows, cols, counts
 
 
 def _main(argv=None) -> int:

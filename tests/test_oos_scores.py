@@ -1,0 +1,56 @@
+"""The out-of-sample score store (machdyn.studies._dalpiaz1992_oos_scores): interval, key,
+confusion counts. Reference values: closed forms of the Clopper-Pearson bound."""
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+
+from machdyn.bench._oos_truth import load_oos_suite
+from machdyn.studies import _dalpiaz1992_oos_scores as S
+
+
+def test_clopper_pearson_closed_forms():
+    # k = 0: upper = 1 - (a/2)^(1/n); k = n: lower = (a/2)^(1/n)
+    lo, hi = S.clopper_pearson(0, 300)
+    assert lo == 0.0 and hi == pytest.approx(1 - 0.025 ** (1 / 300), rel=1e-9)
+    assert hi == pytest.approx(0.01222, abs=1e-5)
+    lo, hi = S.clopper_pearson(12, 12)
+    assert hi == 1.0 and lo == pytest.approx(0.025 ** (1 / 12), rel=1e-9)
+    # k = 1, n = 2: lower solves 1 - (1-p)^2 = a/2, upper solves p^2 = 1 - a/2
+    lo, hi = S.clopper_pearson(1, 2)
+    assert lo == pytest.approx(1 - math.sqrt(1 - 0.025), rel=1e-9)
+    assert hi == pytest.approx(math.sqrt(0.975), rel=1e-9)
+    with pytest.raises(ValueError):
+        S.clopper_pearson(3, 2)
+
+
+def test_cache_key_follows_the_diagnoser_source(tmp_path, monkeypatch):
+    suite = load_oos_suite()
+    k1 = S.scores_cache_key(suite, "test")
+    assert k1 == S.scores_cache_key(suite, "test")
+    files = S.key_files(suite, "test")
+    assert "lib/machdyn/diagnose/_decide.py" in files and suite.model_file in files
+    assert "params/dalpiaz1992_table1.yaml" in files
+    assert not any(f.startswith("data/") and "/dev_" in f for f in files)
+    # a changed byte in a diagnoser file changes the key (read through a patched reader)
+    from pathlib import Path
+    real = Path.read_bytes
+
+    def patched(self):
+        b = real(self)
+        return b + b"#" if self.name == "_decide.py" else b
+    monkeypatch.setattr(Path, "read_bytes", patched)
+    assert S.scores_cache_key(suite, "test") != k1
+
+
+def test_confusion_counts_of_the_stored_partial_score():
+    suite = load_oos_suite()
+    d = json.loads(S.score_file(suite, "test").read_text())
+    rows, cols, counts = S.confusion_counts(suite, d["cases"])
+    assert sum(map(sum, counts)) == len(d["cases"])
+    for c in d["cases"]:
+        r = S.truth_effect(suite.case(c["case"]))
+        if c["verdict"] == "missing_physics":
+            assert counts[rows.index(r)][cols.index(c["named"])] >= 1
