@@ -54,3 +54,28 @@ def test_confusion_counts_of_the_stored_partial_score():
         r = S.truth_effect(suite.case(c["case"]))
         if c["verdict"] == "missing_physics":
             assert counts[rows.index(r)][cols.index(c["named"])] >= 1
+
+
+def test_interrupted_split_resumes_and_keeps_finished_cases(tmp_path, monkeypatch):
+    """A case whose stored case_key matches is kept; the others are scored (and only them)."""
+    import machdyn.diagnose._oos_suite as O
+    suite = load_oos_suite()
+    f = tmp_path / "test_v1.json"
+    monkeypatch.setattr(S, "score_file", lambda suite, split: f)
+    ids = [c.id for c in suite.split("test")][:3]
+    calls = []
+
+    def fake(case, suite, **kw):
+        calls.append(case.id)
+        return O.OosScore(case.id, case.split, case.family, case.accept, "no_significant_mismatch",
+                          None, None, (), O.classify(case, "no_significant_mismatch", None), None)
+    monkeypatch.setattr(O, "run_oos_case", fake)
+    d = S.score_split(suite, "test", case_ids=ids, progress=False)
+    assert calls == ids and [c["case"] for c in d["cases"]] == ids
+    calls.clear()
+    stale = json.loads(f.read_text())
+    stale["cases"][1]["case_key"] = "0" * 64          # as if its truth or the diagnoser changed
+    f.write_text(json.dumps(stale))
+    d = S.score_split(suite, "test", case_ids=ids, progress=False)
+    assert calls == [ids[1]]
+    assert d["summary"]["n"] == 3 and d["summary"]["missed"] >= 1

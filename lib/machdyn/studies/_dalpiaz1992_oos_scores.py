@@ -40,16 +40,16 @@ SCORE_DIR = "data/synthetic/oos_paper1/scores"
 _GENERATOR_FILES = ("lib/machdyn/bench/_oos_truth.py", "lib/machdyn/bench/_acquisition.py")
 
 
-def key_files(suite, split: str) -> list:
+def key_files(suite, split: str, case_ids=None) -> list:
     """The files whose bytes make a split's cache key (repository-relative, sorted per group).
 
-    The truths are those of the split's cases (``<case id>-<key>.npy``).
+    The truths are those of the split's cases (``<case id>-<key>.npy``), or of ``case_ids``.
     """
     from machdyn.bench._oos_truth import TRUTH_STORE
     from machdyn.paths import resolve
     root = Path(resolve("."))
     diag = sorted(p.relative_to(root).as_posix() for p in (root / "lib/machdyn/diagnose").rglob("*.py"))
-    ids = {c.id for c in suite.split(split)}
+    ids = {c.id for c in suite.split(split)} if case_ids is None else set(case_ids)
     truths = sorted(p.relative_to(root).as_posix() for p in (root / TRUTH_STORE).glob("*.npy")
                     if p.name.rsplit("-", 1)[0] in ids)
     suite_rel = Path(suite.path).resolve().relative_to(root.resolve()).as_posix()
@@ -66,11 +66,12 @@ def _model_values(suite) -> list:
     return [(mf.parent / v).resolve().relative_to(root).as_posix() for v in vals]
 
 
-def scores_cache_key(suite, split: str) -> str:
-    """sha256 (hex) over the names and bytes of :func:`key_files` of a split."""
+def scores_cache_key(suite, split: str, case_ids=None) -> str:
+    """sha256 (hex) over the names and bytes of :func:`key_files` of a split (or of some
+    of its cases: the key of one case's stored score is ``case_ids=[case.id]``)."""
     from machdyn.paths import resolve
     h = hashlib.sha256()
-    for rel in key_files(suite, split):
+    for rel in key_files(suite, split, case_ids):
         h.update(rel.encode() + b"\0")
         h.update(Path(resolve(rel)).read_bytes())
     return h.hexdigest()
@@ -102,6 +103,17 @@ def _clean(x):
     return x
 
 
+def _score_from_dict(d):
+    from machdyn.diagnose._oos_suite import OosScore
+    fields = OosScore.__dataclass_fields__
+    kw = {k: d[k] for k in fields if k in d}
+    for k in ("heldout_nrmse_before", "heldout_nrmse_after", "improvement", "runtime_s"):
+        if kw.get(k) is None:
+            kw[k] = float("nan")
+    kw["accept"], kw["tied"] = tuple(kw.get("accept") or ()), tuple(kw.get("tied") or ())
+    return OosScore(**kw)
+
+
 def load_scores(suite, split: str, *, require_key: bool = True):
     """The stored scores of a split, or None if absent, incomplete or (``require_key``) stale."""
     f = score_file(suite, split)
@@ -116,11 +128,15 @@ def load_scores(suite, split: str, *, require_key: bool = True):
 
 
 def score_split(suite, split: str = "test", *, case_ids=None, write: bool = True,
-                progress: bool = True, log=print) -> dict:
+                progress: bool = True, log=print, resume: bool = True) -> dict:
     """Score every case of a split (one process, ``jobs=1``), writing after each case.
 
     The diagnoser is run exactly as committed: the git commit and whether
-    ``lib/machdyn/diagnose`` had uncommitted changes are recorded with the scores.
+    ``lib/machdyn/diagnose`` had uncommitted changes are recorded with the scores. Each
+    case's score carries its own key (``case_key``: the key files with that case's truth,
+    taken after its truth exists); with ``resume`` a case already in the score file with
+    the key of the tree now is kept, not re-scored, so an interrupted run continues. Wall
+    and CPU seconds of each case are stored (``runtime_s``, ``cpu_s``).
     """
     from machdyn.diagnose._oos_suite import oos_summary, run_oos_case
     from machdyn.io.atomic import atomic_write_text
@@ -133,11 +149,26 @@ def score_split(suite, split: str = "test", *, case_ids=None, write: bool = True
            "scored_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
            "diagnose_kwargs": {"jobs": 1, "seed": 0}, "complete": False, "cases": []}
     scores = []
+    kept = {}
+    f_old = score_file(suite, split)
+    if resume and f_old.exists():
+        kept = {d["case"]: d for d in json.loads(f_old.read_text()).get("cases", ())
+                if d.get("case_key")}
     for i, c in enumerate(cases):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
+        old = kept.get(c.id)
+        if old is not None and old["case_key"] == scores_cache_key(suite, split, [c.id]):
+            out["cases"].append(old)
+            scores.append(_score_from_dict(old))
+            if progress:
+                log(f"[{i + 1}/{len(cases)}] {c.id}: kept ({old['outcome']})", flush=True)
+            continue
         s = run_oos_case(c, suite, jobs=1, seed=0, progress=False)
         scores.append(s)
-        out["cases"].append(_clean(s.to_dict()))
+        row = _clean(s.to_dict())
+        row["cpu_s"] = time.process_time() - c0
+        row["case_key"] = scores_cache_key(suite, split, [c.id])
+        out["cases"].append(row)
         if progress:
             log(f"[{i + 1}/{len(cases)}] {c.id}: {s.outcome} ({s.verdict}, named {s.named}) "
                 f"{time.perf_counter() - t0:.0f} s", flush=True)
