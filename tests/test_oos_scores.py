@@ -47,7 +47,7 @@ def test_cache_key_follows_the_diagnoser_source(tmp_path, monkeypatch):
 
 def test_confusion_counts_of_the_stored_partial_score():
     suite = load_oos_suite()
-    d = json.loads(S.score_file(suite, "test").read_text())
+    d = json.loads((S.score_file(suite, "test").parent / "test_v1_first_score.json").read_text())
     rows, cols, counts = S.confusion_counts(suite, d["cases"])
     assert sum(map(sum, counts)) == len(d["cases"])
     for c in d["cases"]:
