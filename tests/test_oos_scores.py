@@ -79,3 +79,17 @@ def test_interrupted_split_resumes_and_keeps_finished_cases(tmp_path, monkeypatc
     d = S.score_split(suite, "test", case_ids=ids, progress=False)
     assert calls == [ids[1]]
     assert d["summary"]["n"] == 3 and d["summary"]["missed"] >= 1
+
+
+def test_confusion_matrix_figure_shows_the_counts(tmp_path):
+    from machdyn.plotting import save_figure
+    from machdyn.plotting.diagnose import plot_confusion_matrix
+    rows, cols = ["backlash", "hertz_contact"], ["backlash", "stiffness_change"]
+    fig = plot_confusion_matrix(rows, cols, [[1, 0], [0, 2]], title="machdyn: test", synthetic=True)
+    ax = fig.axes[0]
+    texts = sorted(t.get_text() for t in ax.texts)
+    assert texts == ["1", "2"]
+    assert "synthetic" in ax.get_title()
+    assert [t.get_text() for t in ax.get_yticklabels()] == rows
+    out = save_figure(fig, tmp_path, "confusion")
+    assert out.exists() and (tmp_path / "confusion.svg").exists()

@@ -8,7 +8,7 @@ import numpy as np
 from . import SYNTHETIC_TAG, new_figure
 
 __all__ = ["plot_fit_before_after", "plot_residual_scalogram", "plot_candidate_ranking",
-           "plot_suite_scores"]
+           "plot_suite_scores", "plot_confusion_matrix"]
 
 
 def _title(text, synthetic):
@@ -105,4 +105,35 @@ def plot_suite_scores(names, heldout_before, heldout_after, passed, *, null_text
     ax.legend(loc="lower right", fontsize=7)
     title = _title("machdyn: concealed-effect suite over paper 1's model, full vocabulary", True)
     ax.set_title(title + (f"\n{null_text}" if null_text else ""), fontsize=9)
+    return fig
+
+
+def plot_confusion_matrix(rows, cols, counts, *, title, synthetic=True):
+    """Truth effect x named effect counts of a scored suite (cells annotated with counts).
+
+    Parameters
+    ----------
+    rows : list of str
+        Truth effects (the accepted names of each case; ``none`` for nulls).
+    cols : list of str
+        Answers (effect named, ``ambiguous(...)``, ``no mismatch``, ``not_generated``...).
+    counts : list of list of int
+        ``counts[i][j]``: cases of truth ``rows[i]`` answered ``cols[j]``.
+    title : str
+        Title (names the suite and its split); "[synthetic]" is appended if ``synthetic``.
+    """
+    c = np.asarray(counts, dtype=float).reshape(len(rows), len(cols))
+    fig, ax = new_figure(figsize=(1.2 * len(cols) + 3.5, 0.6 * len(rows) + 2.6))
+    im = ax.imshow(c, cmap="Blues", vmin=0, vmax=max(1.0, float(c.max())), aspect="auto")
+    for i in range(len(rows)):
+        for j in range(len(cols)):
+            if c[i, j]:
+                ax.text(j, i, f"{int(c[i, j])}", ha="center", va="center",
+                        color="white" if c[i, j] > 0.5 * c.max() else "black")
+    ax.set_xticks(range(len(cols)), list(cols), rotation=30, ha="right", fontsize=8)
+    ax.set_yticks(range(len(rows)), list(rows), fontsize=8)
+    ax.set_xlabel("answer of the diagnosis (effect named) [-]")
+    ax.set_ylabel("concealed effect (truth) [-]")
+    fig.colorbar(im, ax=ax, label="cases [count]")
+    ax.set_title(_title(title, synthetic), fontsize=9)
     return fig
