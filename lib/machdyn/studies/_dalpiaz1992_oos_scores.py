@@ -154,7 +154,9 @@ def score_split(suite, split: str = "test", *, case_ids=None, write: bool = True
     if resume and f_old.exists():
         kept = {d["case"]: d for d in json.loads(f_old.read_text()).get("cases", ())
                 if d.get("case_key")}
-    for i, c in enumerate(cases):
+    from tqdm.auto import tqdm
+    for i, c in enumerate(tqdm(cases, disable=not progress, desc=f"out-of-sample {split}",
+                               unit="case")):
         t0, c0 = time.perf_counter(), time.process_time()
         old = kept.get(c.id)
         if old is not None and old["case_key"] == scores_cache_key(suite, split, [c.id]):
