@@ -38,7 +38,8 @@ from machdyn.models.laws import Law
 
 __all__ = ["OOS_SUITE_FILE", "OosCase", "OosSuite", "load_oos_suite", "base_model", "truth_model",
            "truth_signal", "oos_recording", "null_case", "store_truths", "TRUTH_STORE",
-           "EFFECT_KINDS", "NotGeneratable"]
+           "EFFECT_KINDS", "NotGeneratable", "write_truth_manifest", "check_truth_manifest",
+           "TRUTH_MANIFEST"]
 
 OOS_SUITE_FILE = "params/suites/diagnose_oos_paper1.yaml"
 #: simulation output rate of the truth, Hz (the chain decimates it to the recording rate)
@@ -306,10 +307,21 @@ def _effect_cubic_spring(m, e):
 
 
 def _effect_stribeck_friction(m, e):
-    raise NotGeneratable("Stribeck friction needs a friction element with a velocity-"
-                         "dependent capacity, which the model core does not have yet",
-                         field="effects.stribeck_friction",
-                         fix="add a Stribeck law to machdyn.elements.friction")
+    """The friction on dof ``on`` follows a Stribeck curve instead of plain Coulomb.
+
+    The friction element acting on the dof (paper 1: the guide's ``mu N + Fls``) gets the
+    core's Stribeck option (``docs/model-format.md``): static level ``static_over_kinetic``
+    times the kinetic one, falling to it over ``stribeck_velocity_m_s``; no viscous term.
+    """
+    from types import MappingProxyType
+    els = [el for el in m.elements if el.type == "coulomb_friction" and el.b == e["on"]]
+    if len(els) != 1:
+        raise MachdynInputError(f"stribeck_friction needs one friction element on {e['on']!r}, "
+                                f"found {len(els)}", field="effects.stribeck_friction.on",
+                                fix="name a dof that carries exactly one coulomb_friction")
+    return m.with_params(els[0].id, stribeck=MappingProxyType({
+        "static_over_kinetic": float(e["static_over_kinetic"]),
+        "velocity": float(e["stribeck_velocity_m_s"]), "viscous": 0.0}))
 
 
 #: registered effect kind -> model edit ``(model, effect dict) -> Model``
@@ -407,18 +419,6 @@ def truth_signal(model, suite: OosSuite, fs_hz: float) -> np.ndarray:
     return CubicSpline(res.time_s, res.coordinate(dof, what))(t0 + np.arange(n) / fs_hz)
 
 
-def _coloured_noise(rng, n, rms, alpha, fs):
-    """Gaussian noise with PSD ~ 1/f^alpha (DC removed), scaled to ``rms``."""
-    if rms <= 0:
-        return np.zeros(n)
-    spec = np.fft.rfft(rng.normal(size=n))
-    fr = np.fft.rfftfreq(n, 1.0 / fs)
-    shape = np.zeros_like(fr)
-    shape[1:] = fr[1:] ** (-alpha / 2.0)
-    x = np.fft.irfft(spec * shape, n)
-    return x * (rms / np.sqrt(np.mean(x * x)))
-
-
 def _cache_key(case, suite, extra) -> str:
     from machdyn.paths import resolve
     h = hashlib.sha256()
@@ -452,8 +452,51 @@ def _cached_truth(model, case, suite, fs_sim, cache_dir, key_extra):
     return y
 
 
-#: where the reference-path truths are stored (committed data: ~60 s of solve_ivp per cycle)
+#: where the reference-path truths are stored (committed data: ~10-15 s of solve_ivp per cycle)
 TRUTH_STORE = "data/synthetic/oos_paper1"
+#: sha256 of every stored truth (``{file name: sha256}``), next to them
+TRUTH_MANIFEST = "manifest.json"
+
+
+def _sha256(path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def write_truth_manifest(store=TRUTH_STORE) -> dict:
+    """Write ``manifest.json`` (sha256 of every ``*.npy`` truth of the store), atomically."""
+    from machdyn.io.atomic import atomic_write_text
+    from machdyn.paths import resolve
+    d = Path(resolve(store))
+    man = {p.name: _sha256(p) for p in sorted(d.glob("*.npy"))}
+    atomic_write_text(d / TRUTH_MANIFEST, json.dumps(man, indent=1, sort_keys=True) + "\n")
+    return man
+
+
+def check_truth_manifest(store=TRUTH_STORE) -> dict:
+    """The manifest, after checking that it lists exactly the stored truths with their sha256.
+
+    Raises
+    ------
+    MachdynInputError
+        A truth missing from the manifest, a listed file missing, or a sha256 mismatch.
+    """
+    from machdyn.paths import resolve
+    d = Path(resolve(store))
+    mf = d / TRUTH_MANIFEST
+    if not mf.exists():
+        raise MachdynInputError("no truth manifest", file=str(mf), field="(file)",
+                                fix="run machdyn.bench._oos_truth.write_truth_manifest()")
+    man = json.loads(mf.read_text())
+    files = {p.name for p in d.glob("*.npy")}
+    if set(man) != files:
+        raise MachdynInputError(f"manifest and store differ: {sorted(set(man) ^ files)}",
+                                file=str(mf), field="(keys)",
+                                fix="regenerate the manifest after adding truths")
+    for name, sha in man.items():
+        if _sha256(d / name) != sha:
+            raise MachdynInputError(f"sha256 of {name} is not the manifest's", file=str(mf),
+                                    field=name, fix="restore the committed truth (git checkout)")
+    return man
 
 
 def oos_recording(case: OosCase, suite: OosSuite, *, cache_dir=TRUTH_STORE,
@@ -469,6 +512,7 @@ def oos_recording(case: OosCase, suite: OosSuite, *, cache_dir=TRUTH_STORE,
     """
     from machdyn.bench import AcquisitionChain
     from machdyn.bench import quantise
+    from machdyn.bench._acquisition import _pink
     from machdyn.io import Recording
     acq = suite.acquisition
     fs = float(acq["rate_hz"])
@@ -504,7 +548,7 @@ def oos_recording(case: OosCase, suite: OosSuite, *, cache_dir=TRUTH_STORE,
     else:
         noise_rms = eff / float(suite.noise["snr_per_cycle"])
     rng = np.random.default_rng(noise_seed)
-    y = y + _coloured_noise(rng, y.size, noise_rms, float(suite.noise["alpha"]), fs)
+    y = y + _pink(rng, y.size, noise_rms, float(suite.noise["alpha"]))
     t = np.arange(y.size) / fs
     tones = []
     for k, tone in enumerate(case.interference):
