@@ -152,3 +152,81 @@ def test_scoring_rule_as_registered(suite):
     off = suite.case("test_null_damping_off")
     assert classify(off, "missing_physics", "damping_change") == "correct"
     assert classify(off, "missing_physics", "stiffness_change") == "wrong"
+
+
+def test_stribeck_effect_is_the_cores_stribeck_friction(suite):
+    # the truth's guide friction gets the core's Stribeck option (no hypothesis class);
+    # the compiled columns carry r and v_s, and the base model keeps plain Coulomb
+    from machdyn.elements import base as B
+    c = suite.case("test_stribeck_heavier")
+    truth = oos.truth_model(c, suite)
+    st = truth.element("guide_friction").params["stribeck"]
+    assert st["static_over_kinetic"] == 2.0 and st["velocity"] == 0.01
+    cm = truth.compile()
+    e = [el.id for el in truth.elements].index("guide_friction")
+    assert cm.el_fp[e, B.FP_STATIC_RATIO] == 2.0 and cm.el_fp[e, B.FP_STRIBECK_V] == 0.01
+    base = oos.base_model(c, suite)
+    assert base.element("guide_friction").params.get("stribeck") is None
+    assert oos.base_model(suite.case("dev_stribeck_guide"), suite).elements != truth.elements
+    bad = oos.truth_model(suite.case("dev_null_a"), suite)
+    with pytest.raises(MachdynInputError, match="friction element"):
+        oos._effect_stribeck_friction(bad, {"on": "x2", "static_over_kinetic": 2.0,
+                                            "stribeck_velocity_m_s": 0.01})
+
+
+def test_stored_truths_match_their_manifest(tmp_path):
+    man = oos.check_truth_manifest()
+    assert man, "no stored truth"
+    # the check fails on a changed byte and on a file the manifest does not list
+    import shutil
+    from machdyn.paths import resolve
+    store = tmp_path / "store"
+    shutil.copytree(resolve(oos.TRUTH_STORE), store, ignore=shutil.ignore_patterns("scores"))
+    name = sorted(man)[0]
+    b = bytearray((store / name).read_bytes())
+    b[-1] ^= 1
+    (store / name).write_bytes(bytes(b))
+    with pytest.raises(MachdynInputError, match="sha256"):
+        oos.check_truth_manifest(store)
+    (store / name).write_bytes(bytes(b[:-1]) + bytes([b[-1] ^ 1]))
+    oos.check_truth_manifest(store)
+    (store / "extra-0.npy").write_bytes(b"x")
+    with pytest.raises(MachdynInputError, match="differ"):
+        oos.check_truth_manifest(store)
+
+
+@pytest.mark.slow
+def test_regenerated_truth_equals_the_stored_one(suite):
+    """The cheapest stored case (test_backlash_g2: paper 1's structure, no new dof) made again
+    by the reference path equals the committed truth (slow: 3 cycles of solve_ivp)."""
+    c = suite.case("test_backlash_g2")
+    key = oos._cache_key(c, suite, {"pert_seed": c.seed})
+    from machdyn.paths import resolve
+    stored = resolve(oos.TRUTH_STORE) / f"{c.id}-{key}.npy"
+    assert stored.exists()
+    fresh = oos.truth_signal(oos.truth_model(c, suite), suite,
+                             suite.acquisition["rate_hz"] * oos._FS_SIM_FACTOR)
+    ref = np.load(stored).astype(float)
+    np.testing.assert_allclose(fresh.astype(np.float32), ref, rtol=0,
+                               atol=1e-6 * np.max(np.abs(ref)))
+
+
+@pytest.mark.slow
+def test_reference_path_passes_the_410hz_stick_slip_instant(suite, monkeypatch):
+    """dev_mode_410hz: a resonator on the friction dof y3. The reference path used to
+    switch stick <-> slip forever at t = 3.6228 s (the located stick -> slip root sat a
+    rounding error before the crossing); it now crosses in a few switches. With the hair
+    step disabled the stall guard raises instead of looping (the fix is what passes)."""
+    import machdyn.integrators.reference as R
+    from machdyn.models import simulate
+    c = suite.case("dev_mode_410hz")
+    m = oos.truth_model(c, suite)
+    t0 = suite.settle_cycles / (oos._cycle_omega(m) / (2 * math.pi))
+    state = simulate(m, t0, output_rate_hz=40000.0, state_times_s=[t0]).info["states"][0]
+    res = simulate(m, t0 + 0.03, method="reference", initial_state=state,
+                   output_rate_hz=40000.0, rtol=1e-9)
+    assert res.info["n_switches"] < 20
+    monkeypatch.setattr(R, "_MAX_HAIRS", 0)
+    with pytest.raises(RuntimeError, match="without advancing"):
+        simulate(m, t0 + 0.03, method="reference", initial_state=state,
+                 output_rate_hz=40000.0, rtol=1e-9)
