@@ -171,6 +171,46 @@ def test_changed_function_signature_is_refused(tmp_path):
         sys.modules.pop("sweepmod_sig", None)
 
 
+def test_changed_package_code_is_a_different_sweep_and_stale_restarts_it(tmp_path):
+    """Results made by other code are not resumed: a body edit that keeps the signature
+    is refused (named), ``restart="stale"`` recomputes it, and resumes an unchanged one."""
+    pkg = tmp_path / "sweeppkg_code"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text("")
+    (pkg / "law.py").write_text("def f(a):\n    return {'y': 2.0 * a}\n")
+    sys.path.insert(0, str(tmp_path))
+    try:
+        run = _write(tmp_path / "code.yaml", f"function: sweeppkg_code.law:f\nseed: 0\n"
+                                             f"grid: {{a: [1.0, 2.0]}}\n"
+                                             f"output: {tmp_path / 'c.csv'}\n")
+        assert run_sweep(run, jobs=1, progress=False).computed == 2
+        # unchanged code: "stale" resumes (nothing recomputed)
+        out = run_sweep(run, jobs=1, restart="stale", progress=False)
+        assert (out.computed, out.skipped) == (0, 2)
+        # another file of the same package changes: same signature, other code
+        (pkg / "helper.py").write_text("SCALE = 3.0\n")
+        from machdyn.sweep._spec import _package_digest
+        _package_digest.cache_clear()
+        with pytest.raises(MachdynInputError, match="source code of the function's package"):
+            run_sweep(run, jobs=1, progress=False)
+        out = run_sweep(run, jobs=1, restart="stale", progress=False)
+        assert (out.computed, out.skipped) == (2, 0)
+        np.testing.assert_array_equal(out.table["y"], [2.0, 4.0])
+        with pytest.raises(MachdynInputError, match="restart must be"):
+            run_sweep(run, jobs=1, restart="yes", progress=False)
+    finally:
+        sys.path.remove(str(tmp_path))
+        for name in ("sweeppkg_code", "sweeppkg_code.law"):
+            sys.modules.pop(name, None)
+
+
+def test_stale_restart_also_discards_a_table_without_record(tmp_path):
+    path = _analytic_file(tmp_path)
+    (tmp_path / "out.csv").write_text("point,a\n0,1\n")
+    out = run_sweep(path, jobs=1, restart="stale", progress=False)
+    assert (out.computed, out.skipped) == (6, 0)
+
+
 def test_existing_table_without_record_is_refused(tmp_path):
     path = _analytic_file(tmp_path)
     (tmp_path / "out.csv").write_text("point,a\n0,1\n")

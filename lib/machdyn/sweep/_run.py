@@ -43,7 +43,7 @@ class SweepOutcome:
 
 
 def run_sweep(spec: SweepSpec | str | Path, *, scheduler: str | None = None,
-              jobs: int | None = None, restart: bool = False, progress: bool = True,
+              jobs: int | None = None, restart: bool | str = False, progress: bool = True,
               flush_seconds: float = 5.0) -> SweepOutcome:
     """Run (or resume) a sweep.
 
@@ -57,8 +57,11 @@ def run_sweep(spec: SweepSpec | str | Path, *, scheduler: str | None = None,
     jobs : int, optional
         Local worker processes (default: all cores; 1 runs in this process). Not used
         with ``scheduler`` (the cluster's workers decide).
-    restart : bool
-        Discard earlier results of this sweep's output instead of resuming.
+    restart : bool or "stale"
+        ``True``: discard earlier results of this sweep's output instead of resuming.
+        ``"stale"``: discard them only when they were made for a different sweep (changed
+        grid, constants, seed, function, signature or the code of its package), else
+        resume; for outputs that are a cache (the notebooks under ``make reproduce``).
     progress : bool
         Show a tqdm progress bar (stderr).
     flush_seconds : float

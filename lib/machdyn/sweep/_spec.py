@@ -24,8 +24,10 @@ starts with a typo in it.
 from __future__ import annotations
 
 import difflib
+import functools
 import hashlib
 import importlib
+import importlib.util
 import inspect
 import itertools
 import json
@@ -35,7 +37,7 @@ from pathlib import Path
 
 from machdyn.errors import MachdynInputError
 
-__all__ = ["SweepSpec", "load_sweep_file", "resolve_function", "RESERVED_COLUMNS"]
+__all__ = ["SweepSpec", "load_sweep_file", "resolve_function", "code_digest", "RESERVED_COLUMNS"]
 
 _REQUIRED = ("function", "seed")
 _OPTIONAL = ("sweep", "description", "grid", "points", "constants", "output")
@@ -77,6 +79,9 @@ class SweepSpec:
         Whether the function takes ``seed``.
     signature : str
         The function's signature text (part of the fingerprint).
+    code : str
+        SHA-256 of the source of the function's top-level package (part of the
+        fingerprint): results computed by other code are a different sweep.
     path : Path or None
         The run file read (``None`` for a spec built in code).
     description : str or None
@@ -91,22 +96,67 @@ class SweepSpec:
     output: Path = Path("sweep.csv")
     passes_seed: bool = False
     signature: str = ""
+    code: str = ""
     path: Path | None = None
     description: str | None = None
 
     @property
     def fingerprint(self) -> str:
-        """SHA-256 of what decides the results: function, signature, points, constants, seed."""
+        """SHA-256 of what decides the results: function, signature, code, points, constants,
+        seed."""
         return hashlib.sha256(_canonical(self.identity()).encode()).hexdigest()
 
     def identity(self) -> dict:
         """The parts the fingerprint hashes (stored beside the results table)."""
-        return {"function": self.function, "signature": self.signature, "seed": self.seed,
+        return {"function": self.function, "signature": self.signature, "code": self.code,
+                "seed": self.seed,
                 "parameters": list(self.parameters), "points": [dict(p) for p in self.points],
                 "constants": dict(self.constants)}
 
     def __len__(self) -> int:
         return len(self.points)
+
+
+def code_digest(function_path: str) -> str:
+    """SHA-256 over the Python source of the package that holds a sweep function.
+
+    The function ``package.module:attr`` is looked up by its top-level ``package``; every
+    ``*.py`` file under that package's folder (or the single module file) is hashed in
+    sorted relative-path order, content only (no times). A sweep whose library changed is
+    thus a different sweep: its old results are not resumed as if they were current.
+
+    Parameters
+    ----------
+    function_path : str
+        The resolved ``module:attr`` text of the function.
+
+    Returns
+    -------
+    str
+        Hex digest, or ``""`` when the package has no source files on disk.
+    """
+    top = function_path.split(":", 1)[0].split(".", 1)[0]
+    return _package_digest(top)
+
+
+@functools.lru_cache(maxsize=None)
+def _package_digest(top: str) -> str:
+    spec = importlib.util.find_spec(top)
+    if spec is None or spec.origin is None:
+        return ""
+    origin = Path(spec.origin)
+    if spec.submodule_search_locations:
+        root = origin.parent
+        files = sorted(root.rglob("*.py"))
+    else:
+        root, files = origin.parent, [origin]
+    h = hashlib.sha256()
+    for f in files:
+        if "__pycache__" in f.parts:
+            continue
+        h.update(f.relative_to(root).as_posix().encode() + b"\0")
+        h.update(f.read_bytes() + b"\0")
+    return h.hexdigest()
 
 
 def resolve_function(path_text: str, *, file=None, field_name: str = "function"):
@@ -356,5 +406,5 @@ def load_sweep_file(path: str | Path, *, output: str | Path | None = None) -> Sw
                                 fix="write description: <one line>")
     return SweepSpec(sweep_id=sweep_id, function=fn_path, seed=seed, parameters=names,
                      points=points, constants=dict(constants), output=resolve(out),
-                     passes_seed=passes_seed, signature=signature, path=path,
-                     description=desc)
+                     passes_seed=passes_seed, signature=signature,
+                     code=code_digest(fn_path), path=path, description=desc)

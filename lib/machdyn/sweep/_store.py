@@ -99,21 +99,30 @@ class SweepStore:
             fix=f"rerun with --restart (restart=True) to discard {self.table_path} and its "
                 f"{n} finished point(s), restore the run file, or set another output:")
 
-    def finished(self, *, restart: bool = False) -> dict[int, dict]:
+    def finished(self, *, restart: bool | str = False) -> dict[int, dict]:
         """Rows already computed for this very sweep, point index -> row.
 
         Parameters
         ----------
-        restart : bool
-            Discard every earlier result of this output instead of resuming.
+        restart : bool or "stale"
+            ``True``: discard every earlier result of this output instead of resuming.
+            ``"stale"``: discard them only if they belong to a different sweep (or have no
+            record), else resume -- for outputs that are a cache (``build/``), such as
+            the notebooks' sweeps under ``make reproduce``.
 
         Raises
         ------
         MachdynInputError
             Earlier results exist for a different sweep (changed points, constants,
-            seed, function or its signature) or without a record, and ``restart`` is False.
+            seed, function, its signature or its package's code) or without a record,
+            and ``restart`` is False.
         """
-        if restart:
+        if restart not in (True, False, "stale"):
+            raise MachdynInputError(f"restart must be True, False or 'stale', got {restart!r}",
+                                    field="restart", fix="pass restart=True, False or 'stale'")
+        if restart == "stale" and self._is_stale():
+            restart = True
+        if restart is True:
             for p in (self.table_path, self.meta_path, self.rows_path):
                 with contextlib.suppress(FileNotFoundError):
                     p.unlink()
@@ -128,7 +137,8 @@ class SweepStore:
                 new = self.spec.identity()
                 labels = {"points": "grid/points", "parameters": "parameter names",
                           "constants": "constants", "seed": "seed", "function": "function",
-                          "signature": "function signature"}
+                          "signature": "function signature",
+                          "code": "source code of the function's package"}
                 changed = [labels[k] for k in labels if old.get(k) != new.get(k)] or ["?"]
                 self._refuse(f"{self.table_path} holds results of a different sweep "
                              f"(changed: {', '.join(changed)})")
@@ -144,6 +154,16 @@ class SweepStore:
                 continue
             done[i] = row  # the last record of a point wins (a retried failure)
         return {i: r for i, r in done.items()}
+
+    def _is_stale(self) -> bool:
+        """Earlier results at the output that :meth:`finished` would refuse to resume."""
+        if self.meta_path.is_file():
+            try:
+                meta = json.loads(self.meta_path.read_text(encoding="utf-8"))
+            except json.JSONDecodeError:
+                return True
+            return meta.get("fingerprint") != self.spec.fingerprint
+        return self.table_path.exists() or self.rows_path.exists()
 
     # -- writing -------------------------------------------------------------------------
     def begin(self):
