@@ -1,4 +1,4 @@
-"""The out-of-sample score store (machdyn.studies._dalpiaz1992_oos_scores): interval, key,
+"""The out-of-sample score store (machdyn.studies.dalpiaz1992._oos_scores): interval, key,
 confusion counts. Reference values: closed forms of the Clopper-Pearson bound."""
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import math
 import pytest
 
 from machdyn.bench._oos_truth import load_oos_suite
-from machdyn.studies import _dalpiaz1992_oos_scores as S
+from machdyn.studies.dalpiaz1992 import _oos_scores as S
 
 
 def test_clopper_pearson_closed_forms():

@@ -23,7 +23,7 @@ from machdyn.diagnose import nrmse
 from machdyn.errors import MachdynInputError
 from machdyn.io import Recording
 from machdyn.signal import cycle_from_spectrum, cycle_spectrum
-from machdyn.studies._dalpiaz1992_recovery import (CycleMeasurement, band_rms,
+from machdyn.studies.dalpiaz1992._recovery import (CycleMeasurement, band_rms,
                                                    estimate_member_to_case_frf, frf_from_records,
                                                    measure_cycle, mean_in_band,
                                                    record_length_for_averages,

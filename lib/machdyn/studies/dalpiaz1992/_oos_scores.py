@@ -18,7 +18,7 @@ it was scored at and a **cache key**: the sha256 of
 * the stored truths of the split's cases (``<case id>-*.npy`` of the truth store).
 
 A stored score is used only when its key equals the key of the tree now; on a key miss the
-split is scored again (:func:`score_split`). ``python -m machdyn.studies._dalpiaz1992_oos_scores
+split is scored again (:func:`score_split`). ``python -m machdyn.studies.dalpiaz1992._oos_scores
 --split test`` scores a split and writes the file (one process; progress per case).
 """
 from __future__ import annotations

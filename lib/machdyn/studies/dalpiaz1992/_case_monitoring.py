@@ -20,7 +20,7 @@ import numpy as np
 from machdyn.errors import MachdynInputError
 from machdyn.signal import (amplitude_probability_density, amplitude_statistics, band_mean_psd,
                             psd_welch, tach_edge_times, time_synchronous_average)
-from machdyn.studies._dalpiaz1992_bench import run_bench
+from machdyn.studies.dalpiaz1992._bench import run_bench
 
 __all__ = ["CASE_BAND_HZ", "CasePSD", "case_psd", "Fig3Comparison", "fig3_comparison",
            "INDICATORS", "case_indicators", "separation_index", "IndicatorSeparation",

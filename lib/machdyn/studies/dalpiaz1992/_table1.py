@@ -26,7 +26,7 @@ __all__ = ["PAPER_MODEL_FILE", "ParameterEntry",
            "model_with_linkage_reading", "paper_time_step_rule"]
 
 # one definition of each file path (the bench module owns them)
-from machdyn.studies._dalpiaz1992_bench import (  # noqa: E402
+from machdyn.studies.dalpiaz1992._bench import (  # noqa: E402
     ADJUSTMENTS_FILE, TABLE1_FILE, MODEL_FILE as PAPER_MODEL_FILE)
 
 #: Status of a listed value.

@@ -56,8 +56,8 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from ..errors import MachdynInputError
-from ..signal import (FRFEstimate, cycle_from_spectrum, cycle_spectrum, filter_function,
+from machdyn.errors import MachdynInputError
+from machdyn.signal import (FRFEstimate, cycle_from_spectrum, cycle_spectrum, filter_function,
                       frf_estimate, interpolate_frf, recover_cycle_spectrum, tach_edge_times,
                       time_synchronous_average)
 
@@ -321,7 +321,7 @@ def frf_from_records(member_records: Sequence, case_records: Sequence, fs_hz: fl
 
 
 def _default_bench():
-    from . import run_bench  # P1's bench (machdyn.studies); imported late, no cycle
+    from machdyn.studies.dalpiaz1992._bench import run_bench  # imported late, no cycle
     return run_bench
 
 

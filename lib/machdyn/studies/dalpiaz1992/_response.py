@@ -695,7 +695,7 @@ def response_patterns(condition: str, *, speed_rpm: float = 500.0, seed: int = 0
     ResponsePatterns
     """
     from machdyn.models import simulate
-    from machdyn.studies._dalpiaz1992_bench import paper_model, run_bench
+    from machdyn.studies.dalpiaz1992._bench import paper_model, run_bench
     f_rev = _revolution_hz(speed_rpm)
     model = paper_model(condition, speed_rpm=speed_rpm, seed=seed)
     # output rate: the cycle rate rounded up to a multiple of 100 Hz (a multiple of the
@@ -709,7 +709,7 @@ def response_patterns(condition: str, *, speed_rpm: float = 500.0, seed: int = 0
     truth = bench_member_cycle(run, truth=True, samples_per_rev=samples_per_rev)
     recovered = None
     if frf is not None:
-        from machdyn.studies._dalpiaz1992_recovery import recover_member_cycle
+        from machdyn.studies.dalpiaz1992._recovery import recover_member_cycle
         rec = recover_member_cycle(run, frf, reference_spectrum=reference_spectrum,
                                    samples_per_rev=samples_per_rev, **(recovery_kwargs or {}))
         rec_cycle = np.asarray(rec.cycle, float)
