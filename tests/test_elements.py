@@ -187,7 +187,10 @@ def _paper1_contact_state(cm, e, deflection_m):
 def test_kernels_solve_the_paper1_hertz_contact_from_its_root_table_to_round_off():
     # the assembly that both FD kernels inline solves the power-law contact of paper 1's cam
     # roller from the nearest node of the element's root-node table (built at compile time):
-    # force and tangent against the 50-digit root of d = h + (K/k_r) h^n, from 1 mN to 30 kN
+    # force and tangent against the 50-digit root of d = h + (K/k_r) h^n, from 1 mN to 30 kN.
+    # The assembly's source is run as Python (``py_func``, as the reference path does: the
+    # element helpers it calls are the compiled ones); compiling it standalone cost a whole
+    # extra cold compile of the assembly in CI (~40 s CPU) for the same arithmetic.
     from machdyn.elements import base as B
     from machdyn.elements._tables import ROOT_NODES
     from machdyn.elements.assembly import assemble_forces
@@ -205,7 +208,7 @@ def test_kernels_solve_the_paper1_hertz_contact_from_its_root_table_to_round_off
         w, v, xin, vin = _paper1_contact_state(cm, e, d)
         Q, R, F = np.zeros(n_dof), np.zeros(len(xin)), np.zeros(n_el)
         state, cap = np.zeros(n_el), np.zeros(n_el)
-        assemble_forces(w, v, xin, vin, np.zeros(0), *cm.arrays[:10], *tables, Q, R, F,
+        assemble_forces.py_func(w, v, xin, vin, np.zeros(0), *cm.arrays[:10], *tables, Q, R, F,
                         state, cap)
         return -F[e]
 
