@@ -81,15 +81,18 @@ def _jacobian(cm, kind, idx, w, xin=None):
     return j
 
 
-def _new_element_tangent(cm, e, typ, fp, ip, k):
+def _new_element_tangent(cm, e, typ, fp, ip, k, deflection=None):
     """``(k_t, c, factor_b, factor_a)`` of an impact, belt or nonlinear spring element:
     tangent stiffness and damping on the coordinate ``factor_b w_b - factor_a w_a``.
 
     Impact (contact closed): ``e k delta_s^(e-1)`` at the stated penetration ``delta_s``
     (``FP_STAB``, :func:`machdyn.models.model.impact_stability_penetration`), damping
     ``c_max`` or ``q k_t``. Belt (both spans taut): ``2 k`` on ``r_b theta_b - r_a theta_a``,
-    damping ``2 c``. Nonlinear spring: ``k1 + 2 k2 d_s + 3 k3 d_s^2`` at
-    ``stability_deflection`` d_s (default 0), or the table's steepest segment.
+    damping ``2 c``. Nonlinear spring: ``k1 + 2 k2 d + 3 k3 d^2`` at the element's
+    deflection ``d = u - u0`` at the linearisation point (``deflection``: the static or
+    present state, so a pre-loaded hardening spring has its stiffened tangent), or, when
+    ``deflection`` is None (the stability rule), at ``stability_deflection`` d_s (default
+    0); a tabulated spring: the table's steepest segment.
     """
     q = fp[B.FP_Q]
     if typ == B.IMPACT:
@@ -105,7 +108,7 @@ def _new_element_tangent(cm, e, typ, fp, ip, k):
         kt = float(np.max(np.abs(np.diff(ty[off[t]:off[t] + ln[t]])
                                  / np.diff(tx[off[t]:off[t] + ln[t]]))))
     else:
-        ds = fp[B.FP_STAB]
+        ds = fp[B.FP_STAB] if deflection is None else float(deflection)
         kt = abs(k + 2.0 * fp[B.FP_K2] * ds + 3.0 * fp[B.FP_K3] * ds * ds)
     return kt, (q * kt if q > 0 else fp[B.FP_C]), 1.0, 1.0
 
@@ -156,7 +159,12 @@ def linearised_matrices(model, positions=None, input_positions=None, *, hertz_fo
             s = _coord_value(cm, ip[B.IP_K_COORD_KIND], ip[B.IP_K_COORD_IDX], w, xin)
             k = _lookup(cm, ip[B.IP_K_TABLE], s)[0]
         if typ in (B.IMPACT, B.BELT, B.NONLINEAR_SPRING):
-            k, c, jb, ja = _new_element_tangent(cm, e, typ, fp, ip, k)
+            defl = None
+            if typ == B.NONLINEAR_SPRING and damping == "contact":
+                defl = (_coord_value(cm, cm.eb_kind[e], cm.eb_idx[e], w, xin)
+                        - _coord_value(cm, cm.ea_kind[e], cm.ea_idx[e], w, xin)
+                        - fp[B.FP_U0])
+            k, c, jb, ja = _new_element_tangent(cm, e, typ, fp, ip, k, defl)
             d = jb * _jacobian(cm, cm.eb_kind[e], cm.eb_idx[e], w) - \
                 ja * _jacobian(cm, cm.ea_kind[e], cm.ea_idx[e], w)
             K += k * np.outer(d, d)

@@ -320,6 +320,19 @@ def _validate_new_element(e, f, src):
         if has_c == has_t:
             bad("give coefficients or force_deflection (exactly one)", "coefficients",
                 "coefficients: {values: [k1, k2, k3], force_unit: N, length_unit: mm}")
+        if has_c:
+            co = tuple(float(v) for v in p["coefficients"])
+            if len(co) != 3 or not all(math.isfinite(v) for v in co):
+                bad(f"coefficients must be three finite numbers [k1, k2, k3], got {co}",
+                    "coefficients", "give finite k1 [N/m], k2 [N/m^2], k3 [N/m^3] "
+                    "(0 for an absent term)")
+            # signs are free: k3 < 0 is a softening spring, k1 < 0 < k3 a double well
+            # (both physical); the model's own sign convention holds (docs/model-format.md)
+        for key in ("offset", "stability_deflection", "damping", "damping_q"):
+            v = p.get(key)
+            if v is not None and not isinstance(v, PositionTable) and \
+                    not math.isfinite(float(v)):
+                bad(f"{key} must be finite, got {v}", key, "give a finite value")
 
 
 def _freeze(d):
