@@ -26,7 +26,7 @@ def _fp(model, element_id, column):
 
 
 def test_vocabulary_is_the_issues_and_unknown_names_are_refused():
-    assert set(HYPOTHESES) == set(EFFECTS) and len(EFFECTS) == 10
+    assert set(HYPOTHESES) == set(EFFECTS) and len(EFFECTS) == 11
     with pytest.raises(MachdynInputError) as e:
         get_hypotheses("backlash,friction")
     assert e.value.field == "effects" and "friction" in str(e.value)

@@ -9,8 +9,12 @@ the record itself and the cycles by contiguous **blocks**:
   recording's time grid, and recording, drive and prediction see the *same* zero-phase
   low-pass at the band of interest ("parallel filtering": the band-limited recording is
   compared with the band-limited model, so encoder quantisation amplified by a double
-  derivative, or sensor noise above the band, never counts as mismatch). The first and last
-  ``2 / band`` seconds (filter and start transients) are not scored.
+  derivative, or sensor noise above the band, never counts as mismatch). The last
+  ``2 / band`` seconds (filter edge) are not scored, nor the first ``max(2 / band,
+  t_settle)`` seconds: ``t_settle`` is the settling rule of :mod:`._settling` (the model's
+  slowest decay: its start transient down to 0.1 %). A model's ``recorded`` drive laws
+  (an ``external_force`` read from a file) are re-read from each record it predicts
+  (:mod:`._recorded_drives`), so ``validation=`` works for them too.
 * **Residual** = recording - model, per sample; NRMSE is the raw-sample NRMSE of the
   band-limited signals (no averaging).
 * **Locate** (:func:`locate_in_time`): short-time spectra of the residual against the
@@ -56,7 +60,6 @@ from ._locate import Band, Mismatch, NoiseFloor, Window, _runs
 from ._metrics import effective_sample_size, nrmse
 from .hypotheses import HYPOTHESES, get_hypotheses
 from .hypotheses.base import CycleSimulation, Param, Place
-from .hypotheses.inputs import with_input_law
 
 __all__ = ["diagnose_in_time", "TimePredictor", "TimeData", "nominal_parameters",
            "locate_in_time", "fit_time_candidate", "TimeDiagnosisResult", "N_BLOCKS",
@@ -104,9 +107,8 @@ def _drive_laws(model, recording, sos) -> dict:
 
 
 def _driven(model, laws: dict):
-    for inp, law in laws.items():
-        model = with_input_law(model, inp, law)
-    return model
+    from ._recorded_drives import apply_drives
+    return apply_drives(model, laws)
 
 
 @dataclass(frozen=True)
@@ -219,7 +221,7 @@ class TimeData:
     raw : ndarray
         The compared channel as recorded (for the noise floor).
     scored : ndarray of bool
-        Samples scored (edges of ``2 / band`` s excluded).
+        Samples scored (filter edges and the settling time excluded).
     block : ndarray of int
         Block index per sample (-1: not scored).
     train : ndarray of bool
@@ -261,26 +263,32 @@ def _prepare(model, recording, target, band_hz, n_blocks, *, all_train=False, la
     _check_band(recording, band_hz, label)
     fs = float(recording.fs_hz)
     sos = _lowpass(band_hz, fs)
+    from ._recorded_drives import swapped_recorded_drives
+    from ._settling import settling_time_s
     laws = _drive_laws(model, recording, sos)
+    laws.update(swapped_recorded_drives(model, recording, label))
     driven = _driven(model, laws)
     raw = np.asarray(recording[target.channel], float)
     y = sosfiltfilt(sos, raw)
     n = raw.size
     trim = int(np.ceil(2.0 / band_hz * fs))
-    n_scored = n - 2 * trim
+    # the start transient of the simulation: excluded by the settling rule (_settling.py)
+    trim0 = max(trim, int(np.ceil(settling_time_s(driven, n / fs) * fs)))
+    n_scored = n - trim - trim0
     block_len = n_scored // int(n_blocks) if n_scored > 0 else 0
     min_block = int(np.ceil(max(8.0 / band_hz, 0.0) * fs))
     if n_scored <= 0 or block_len < max(min_block, 16):
-        need = (2 * trim + int(n_blocks) * max(min_block, 16)) / fs
+        need = (trim + trim0 + int(n_blocks) * max(min_block, 16)) / fs
         raise MachdynInputError(
             f"record of {n / fs:.4g} s is too short for a block split: {n_blocks} blocks of at "
             f"least {max(min_block, 16) / fs:.3g} s (8 periods of the band top {band_hz:g} Hz) "
-            f"plus {trim / fs:.3g} s at each end", file=label, field="time",
+            f"plus {trim0 / fs:.3g} s at the start (filter edge and settling) and "
+            f"{trim / fs:.3g} s at the end", file=label, field="time",
             fix=f"use a record of >= {need:.3g} s, fewer blocks (n_blocks >= "
                 f"{2 * MIN_HELDOUT_BLOCKS}), or a higher band")
     block = np.full(n, -1, int)
-    idx = np.arange(trim, trim + block_len * int(n_blocks))
-    block[idx] = (idx - trim) // block_len
+    idx = np.arange(trim0, trim0 + block_len * int(n_blocks))
+    block[idx] = (idx - trim0) // block_len
     blocks = [np.flatnonzero(block == b) for b in range(int(n_blocks))]
     scored = block >= 0
     if all_train:

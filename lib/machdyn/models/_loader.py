@@ -283,8 +283,10 @@ def _law(ctx, node, value_dim, field):
             raise ctx.err(f"channel '{name}' is in {ch.unit}, expected {value_dim} "
                           f"({si_unit(value_dim)})", f"{field}.channel",
                           "use a displacement (or force) channel of the right dimension")
-        return TimeTableLaw(np.asarray(rec.time_s, float) - float(rec.time_s[0]),
-                            np.asarray(ch.data, float), bool(node.get("periodic", False)))
+        from machdyn.models.laws import RecordedLaw
+        return RecordedLaw(np.asarray(rec.time_s, float) - float(rec.time_s[0]),
+                           np.asarray(ch.data, float), bool(node.get("periodic", False)),
+                           channel=name, file=str(p), unit=ch.unit)
     raise ctx.err(f"unknown law '{law}'", f"{field}.law", f"use one of {', '.join(laws)}")
 
 

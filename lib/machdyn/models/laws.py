@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.interpolate import CubicSpline
 
-__all__ = ["Law", "ConstantLaw", "HarmonicLaw", "TimeTableLaw", "AngleTableLaw",
+__all__ = ["Law", "ConstantLaw", "HarmonicLaw", "TimeTableLaw", "RecordedLaw", "AngleTableLaw",
            "FunctionLaw", "ConstantSpeedLaw", "SpeedRampLaw"]
 
 
@@ -87,6 +87,18 @@ class TimeTableLaw(Law):
         inside = (t >= t0) & (t <= t1)
         return (self._spline(tt), np.where(inside, self._spline(tt, 1), 0.0),
                 np.where(inside, self._spline(tt, 2), 0.0))
+
+
+@dataclass(frozen=True, eq=False)
+class RecordedLaw(TimeTableLaw):
+    """A recorded channel (model-file law ``recorded``): a :class:`TimeTableLaw` that keeps
+    the channel name and the file it was read from, so a diagnosis can swap it for the same
+    channel of another recording (``--validation``, :mod:`machdyn.diagnose._recorded_drives`).
+    """
+
+    channel: str = ""
+    file: str = ""
+    unit: str = ""
 
 
 @dataclass(frozen=True, eq=False)

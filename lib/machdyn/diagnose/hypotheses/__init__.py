@@ -4,7 +4,8 @@ The contract is :class:`~machdyn.diagnose.hypotheses.base.Hypothesis` (``base.py
 families: :mod:`.friction` (``coulomb_friction``), :mod:`.contact` (``backlash``,
 ``hertz_contact``, ``squeeze_film``), :mod:`.stiffness` (``stiffness_change``,
 ``damping_change``, ``position_dependent_stiffness``), :mod:`.mode`
-(``unmodelled_mode``), :mod:`.inputs` (``speed_fluctuation``, ``profile_error``).
+(``unmodelled_mode``), :mod:`.inputs` (``speed_fluctuation``, ``profile_error``),
+:mod:`.nonlinear` (``nonlinear_stiffness``, a cubic spring).
 :data:`HYPOTHESES` maps every effect name of the vocabulary to an instance.
 """
 from .base import EFFECTS, CycleSimulation, Hypothesis, Param, Place
@@ -12,6 +13,7 @@ from .contact import Backlash, HertzContact, SqueezeFilm
 from .friction import CoulombFriction
 from .inputs import ProfileError, SpeedFluctuation, with_input_law
 from .mode import UnmodelledMode
+from .nonlinear import NonlinearStiffness
 from .stiffness import DampingChange, PositionDependentStiffness, StiffnessChange
 
 __all__ = ["EFFECTS", "HYPOTHESES", "Hypothesis", "Param", "Place", "CycleSimulation",
@@ -20,7 +22,7 @@ __all__ = ["EFFECTS", "HYPOTHESES", "Hypothesis", "Param", "Place", "CycleSimula
 HYPOTHESES = {h.effect: h for h in (Backlash(), CoulombFriction(), HertzContact(), SqueezeFilm(),
                                     PositionDependentStiffness(), UnmodelledMode(),
                                     SpeedFluctuation(), ProfileError(), StiffnessChange(),
-                                    DampingChange())}
+                                    DampingChange(), NonlinearStiffness())}
 assert tuple(HYPOTHESES) == EFFECTS
 
 

@@ -30,7 +30,7 @@ __all__ = ["EFFECTS", "Param", "Place", "Hypothesis", "CycleSimulation", "band_l
 #: The issue's vocabulary (gear effects come with the gear model).
 EFFECTS = ("backlash", "coulomb_friction", "hertz_contact", "squeeze_film",
            "position_dependent_stiffness", "unmodelled_mode", "speed_fluctuation",
-           "profile_error", "stiffness_change", "damping_change")
+           "profile_error", "stiffness_change", "damping_change", "nonlinear_stiffness")
 
 
 @dataclass(frozen=True)
