@@ -39,9 +39,9 @@ values:
     unit: Hz
     source: "reconstructed - covers the oscillator's resonance (16-25 Hz over the amplitudes) and its third harmonic region"
   fs:
-    value: 400.0
+    value: 2000.0
     unit: Hz
-    source: "reconstructed - 10 x the drive band"
+    source: "reconstructed - 50 x the drive band: the inverse setup differentiates the recorded displacement twice through its cubic spline, whose second-derivative error (omega h)^2 / 12 is 3 % at the band top for 10 x (400 Hz: the exact model then left a residual rising to the band top) and 0.13 % at 50 x"
   duration:
     value: 40.0
     unit: s

@@ -35,7 +35,7 @@ BAND_HZ = 40.0
 @pytest.fixture(scope="module")
 def bench(tmp_path_factory):
     out = tmp_path_factory.mktemp("duffing")
-    files = write_duffing_bench(out, duration_s=24.0)
+    files = write_duffing_bench(out, duration_s=12.0)
     return files, load_duffing_bench()
 
 
@@ -176,3 +176,98 @@ def test_nonlinear_stiffness_fingerprint_is_odd_and_symmetric(bench):
 
     s_cubic, s_even = score(cubic), score(slope)
     assert s_cubic > 0.3 and s_cubic > 3 * s_even, (s_cubic, s_even)
+
+
+# ----------------------------------------------------------------------------- end to end
+def test_forward_setup_names_nonlinear_stiffness_with_a_held_out_gain(bench):
+    """Fix (a) + (b): the linear first model, driven by its recorded force, held out on the
+    validation record (its own force): ``nonlinear_stiffness`` is named (not ``backlash``),
+    with >= 50 % lower held-out NRMSE, and the fitted k3 is the truth's within 10 %."""
+    from machdyn.diagnose._timedomain import diagnose_in_time
+    files, b = bench
+    res = diagnose_in_time(files["model"], files["estimation"], band_hz=BAND_HZ,
+                           validation=files["validation"], progress=False, figures=False,
+                           effects="nonlinear_stiffness,backlash,position_dependent_stiffness,"
+                                   "stiffness_change,damping_change")
+    assert res.verdict == "missing_physics"
+    first = res.steps[0]
+    assert first.decision.best.effect == "nonlinear_stiffness"
+    best = first.decision.best
+    gain = 1 - best.heldout_nrmse_after / best.heldout_nrmse_before
+    assert gain > 0.5, gain
+    by = {f.effect: f for f in first.fits}
+    bl = by["backlash"]
+    assert bl.heldout_nrmse_after > 5 * best.heldout_nrmse_after
+    k3 = res.model.element("diag_cubic_spring").params["coefficients"][2]
+    assert k3 == pytest.approx(b.k3, rel=0.1)
+
+
+def test_inverse_setup_noise_floor_carries_the_differentiated_drive_noise(bench, tmp_path):
+    """Fix (d) (partial, see the last comment): in the inverse setup (force predicted from a measured displacement) the
+    displacement noise, differentiated twice by the inertia, rises as f^4 toward the top of
+    the band, and the band filter acts on the prediction twice (drive and output). A
+    recording whose force is the exact (here linear) model's response to a clean motion and
+    whose drive is that motion plus sensor noise leaves noise only. Main's locate step
+    (raw recording minus prediction against the force channel's white floor) calls it a
+    mismatch at the top of the band (an ``unmodelled_mode`` there); with the recording
+    taken through the prediction's filter path and the carried noise in the floor nothing
+    is located at the top of the band. A real mismatch (the cubic model against this linear truth) still stands out."""
+    from scipy.signal import butter, sosfiltfilt
+    from machdyn.bench.duffing_bench import write_inverse_setup
+    from machdyn.diagnose._noise_floor import carried_noise
+    from machdyn.diagnose._timedomain import _mismatch_of, locate_in_time, white_noise_sigma
+    from machdyn.models.laws import TimeTableLaw
+    files, b = bench
+    inv = write_inverse_setup(tmp_path, files)
+    model = load_model(inv["model"])                       # linear inverse model = the truth here
+    src = load_recording(inv["estimation"])
+    # the bench's motion, its sensor noise removed above 1.5 x the band
+    x_clean = sosfiltfilt(butter(8, 1.5 * BAND_HZ, fs=src.fs_hz, output="sos"),
+                          load_recording(files["estimation"])["x"])
+    t = np.asarray(src.time_s) - src.time_s[0]
+    clean = model.with_input("x_in", TimeTableLaw(t, x_clean))
+    pred = TimePredictor(resolve_target(model, src, "force"), src.fs_hz, src.n_samples, BAND_HZ)
+    force = pred.run(clean).result.reaction("x_in")
+    rng = np.random.default_rng(b.seed_estimation + 99)
+    sx, sf = b.displacement_noise_m, b.force_noise_n
+    rec = Recording.from_arrays(
+        src.fs_hz, {"x": x_clean + sx * rng.standard_normal(t.size),
+                    "force": force + sf * rng.standard_normal(t.size)},
+        quantities={"x": "displacement", "force": "force"}, dofs={"x": "x_in", "force": "x_in"},
+        roles={"x": "drive"}, synthetic=True, source="test: exact model + sensor noise")
+    rec = load_recording(write_recording(tmp_path / "noise_only.csv", rec))
+    target = resolve_target(model, rec, "force")
+    data = _prepare(model, rec, target, BAND_HZ, 20, label=rec.path)
+    assert set(data.drive_noise) == {"x_in"}
+    assert data.drive_noise["x_in"][0] == pytest.approx(sx, rel=0.1)     # the bench's sensor
+    p = data.predictor.run(data.model).channel
+    # main's locate: raw residual, white floor of the force channel only
+    main = locate_in_time(data.raw - p, rec.fs_hz, BAND_HZ, white_noise_sigma(data.raw),
+                          scored=data.scored)
+    assert main.significant
+    c = carried_noise(data, data.model, seed=0)
+    full = _mismatch_of(data, p, rec.fs_hz, BAND_HZ, 0.01, c)
+    f, fl = full.extra["psd_hz"], full.extra["psd_floor"]
+    # nothing located at the top of the band any more (main: the inertia-amplified noise
+    # and the filter's roll-off there); what is left, 20-35 Hz at ~2 x the floor, is the
+    # known remainder (see the report: the carried floor is short by ~3 x there)
+    top_main = [bd.peak_hz for bd in main.bands if bd.peak_hz > 0.8 * BAND_HZ]
+    top_full = [bd.peak_hz for bd in full.bands if bd.peak_hz > 0.8 * BAND_HZ]
+    assert top_main and not top_full, (top_main, top_full)
+    # the carried part of the floor: sigma_x^2 2/fs |k - m omega^2|^2 |H|^8 (stiffness at
+    # low frequency, inertia at the top), against the exact transfer function
+    white = _mismatch_of(data, p, rec.fs_hz, BAND_HZ, 0.01).extra["psd_floor"]
+    from scipy.signal import sosfreqz
+    h2 = np.abs(sosfreqz(data.predictor.sos, worN=f, fs=rec.fs_hz)[1]) ** 2
+    expect = (2 * sx ** 2 / rec.fs_hz * (b.k - b.m * (2 * np.pi * f) ** 2) ** 2
+              * h2 ** 4)
+    for lo, hi in ((2, 5), (28, 32)):
+        band = (f > lo) & (f < hi)
+        assert np.mean((fl - white)[band]) == pytest.approx(np.mean(expect[band]), rel=0.35)
+    assert np.mean(expect[(f > 28) & (f < 32)]) > 3 * np.mean(expect[(f > 2) & (f < 5)])
+    # a real mismatch still stands above the floor: the cubic model against this linear truth
+    cub = load_model(inv["truth"])
+    cd = _prepare(cub, rec, target, BAND_HZ, 20, label=rec.path)
+    cm = _mismatch_of(cd, cd.predictor.run(cd.model).channel, rec.fs_hz, BAND_HZ, 0.01,
+                      carried_noise(cd, cd.model, seed=0))
+    assert cm.significant

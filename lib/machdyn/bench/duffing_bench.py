@@ -8,9 +8,9 @@ noise. The user's first model is **linear** (a ``spring_damper`` and an ``extern
 whose law is ``recorded`` from the estimation file) — the forward setup of the issue.
 Every value and seed comes from ``params/duffing_bench.yaml`` (SYNTHETIC, reconstructed).
 
-The truth is simulated by the FD kernel at a step of ``1 / (32 fs)`` (the diagnosis runs
-its models at the stable step nearest ``1 / fs``; the reference path would take minutes
-per record on a loaded machine).
+The truth is simulated by the FD kernel at a step of ``1 / (32 fs)`` and point-sampled at
+``fs`` (the diagnosis runs its models at the stable step nearest ``1 / fs``; the reference
+path would take minutes per record on a loaded machine).
 """
 from __future__ import annotations
 
@@ -23,7 +23,13 @@ from scipy.signal import butter, sosfiltfilt
 from machdyn.paths import resolve
 
 __all__ = ["DuffingBench", "load_duffing_bench", "random_drive", "write_duffing_bench",
-           "PARAMS_FILE"]
+           "write_inverse_setup", "PARAMS_FILE", "LINK_FREQUENCY_FACTOR"]
+
+#: inverse setup: the measured displacement moves the mass through a link whose local
+#: natural frequency is this multiple of the diagnosis band (a rigid link within the band)
+LINK_FREQUENCY_FACTOR = 50.0
+#: damping ratio of that link (light: its phase lag 2 zeta f / f_link at the band top is 0.2 %)
+LINK_DAMPING_RATIO = 0.05
 
 PARAMS_FILE = "params/duffing_bench.yaml"
 
@@ -140,9 +146,11 @@ def write_duffing_bench(out_dir, bench: DuffingBench | None = None, *, duration_
         truth_yaml = out / f"truth_{name}.yaml"
         truth_yaml.write_text(_model_text(b, drive_csv.name, cubic=True))
         truth = load_model(truth_yaml)
-        res = simulate(truth, (n + 1) / b.fs_hz, dt_s=1.0 / (32 * b.fs_hz),
-                       output_rate_hz=b.fs_hz)
-        x = np.interp(np.arange(n) / b.fs_hz, res.time_s, res.coordinate("x"))
+        # every step kept, then point-sampled at fs: the recorded x is the motion at the
+        # sample instants (an ideal sensor; no decimation filter's gain/phase at the band top,
+        # which the inverse setup's m omega^2 would amplify into a residual)
+        res = simulate(truth, (n + 1) / b.fs_hz, dt_s=1.0 / (32 * b.fs_hz))
+        x = res.coordinate("x")[::32][:n]
         rng = np.random.default_rng(int(seed) + 1)
         x_rec = x + b.displacement_noise_m * rng.standard_normal(n)
         f_rec = force + b.force_noise_n * rng.standard_normal(n)
@@ -159,3 +167,53 @@ def write_duffing_bench(out_dir, bench: DuffingBench | None = None, *, duration_
     model.write_text(_model_text(b, files["estimation"].name, cubic=False))
     files["model"] = model
     return files
+
+
+def _inverse_model_text(b: DuffingBench, *, cubic: bool) -> str:
+    k_link = float(b.m * (2 * np.pi * LINK_FREQUENCY_FACTOR * b.diagnosis_band_hz) ** 2)
+    c_link = float(2 * LINK_DAMPING_RATIO * np.sqrt(k_link * b.m))
+    spring = (f"""  - id: spring
+    type: nonlinear_spring
+    between: [ground, body]
+    coefficients: {{values: [{b.k!r}, 0, {b.k3!r}], force_unit: N, length_unit: m}}
+    damping: {{value: {b.c!r}, unit: N*s/m}}
+    stability_deflection: {{value: 6, unit: mm}}
+""" if cubic else f"""  - id: spring
+    type: spring_damper
+    between: [ground, body]
+    stiffness: {{value: {b.k!r}, unit: N/m}}
+    damping: {{value: {b.c!r}, unit: N*s/m}}
+""")
+    return (f"model: duffing_bench_inverse_{'truth' if cubic else 'linear'}\n"
+            "description: inverse setup of the SYNTHETIC Duffing bench - the measured displacement "
+            "prescribes x_in, the model predicts the force (the reaction of x_in)\n"
+            f"dofs:\n  - {{id: body, mass: {{value: {b.m!r}, unit: kg}}}}\n"
+            "inputs:\n  - id: x_in\n    motion: {law: constant, value: {value: 0, unit: m}}\n"
+            f"elements:\n  - id: link\n    type: spring_damper\n    between: [x_in, body]\n"
+            f"    stiffness: {{value: {k_link!r}, unit: N/m}}\n"
+            f"    damping: {{value: {c_link!r}, unit: N*s/m}}\n{spring}")
+
+
+def write_inverse_setup(out_dir, files: dict, bench: DuffingBench | None = None) -> dict:
+    """The inverse setup from the bench's records (:func:`write_duffing_bench` output).
+
+    The same samples, with the displacement as the **drive** of input ``x_in`` and the
+    force as the compared channel (the reaction of ``x_in``); a linear and a truth (cubic)
+    inverse model. Returns ``{"estimation", "validation", "model", "truth"}`` paths.
+    """
+    from machdyn.io import Recording, load_recording, write_recording
+    b = bench or load_duffing_bench()
+    out = Path(out_dir)
+    res = {}
+    for name in ("estimation", "validation"):
+        rec = load_recording(files[name])
+        inv = Recording.from_arrays(
+            rec.fs_hz, {"x": rec["x"], "force": rec["force"]},
+            quantities={"x": "displacement", "force": "force"}, dofs={"x": "x_in", "force": "x_in"},
+            roles={"x": "drive"}, synthetic=True, source=rec.source + " (inverse setup)")
+        res[name] = write_recording(out / f"inverse_{name}.csv", inv)
+    for key, cubic in (("model", False), ("truth", True)):
+        p = out / f"inverse_{key}.yaml"
+        p.write_text(_inverse_model_text(b, cubic=cubic))
+        res[key] = p
+    return res

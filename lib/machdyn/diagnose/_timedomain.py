@@ -245,6 +245,7 @@ class TimeData:
     drives: dict
     validation: "TimeData | None" = None
     reference: object = None
+    drive_noise: dict = None
 
 
 def _check_band(recording, band_hz, label):
@@ -299,8 +300,9 @@ def _prepare(model, recording, target, band_hz, n_blocks, *, all_train=False, la
     for b in train_b:
         train[b] = True
     pred = TimePredictor(target, fs, n, float(band_hz))
+    from ._noise_floor import drive_noise_sigmas
     return TimeData(y, raw, scored, block, train, train_b, held_b, pred, driven, laws,
-                    reference=model)
+                    reference=model, drive_noise=drive_noise_sigmas(model, recording, laws))
 
 
 # ------------------------------------------------------------------------------------
@@ -434,7 +436,8 @@ def white_noise_sigma(x) -> float:
 
 def locate_in_time(residual_raw, fs_hz: float, band_hz: float, noise_sigma: float, *,
                    false_alarm_rate: float = 0.01, segment_s: float | None = None,
-                   scored=None, n_lines: int = 3) -> Mismatch:
+                   scored=None, n_lines: int = 3, carried_noise=None,
+                   white_gain=None) -> Mismatch:
     """Where in time and in which bands a residual stands above the measurement-noise floor.
 
     * **Noise floor**: white Gaussian noise of standard deviation ``noise_sigma`` (from
@@ -451,6 +454,12 @@ def locate_in_time(residual_raw, fs_hz: float, band_hz: float, noise_sigma: floa
       (median over 3-15 Hz on either side: a lightly damped mode is a few Hz wide) by the
       same ``chi^2_nu`` rule at ``alpha / 4``; the strongest
       ``n_lines`` local maxima are reported as narrow bands (``lo_order`` None).
+
+    * **Carried noise** (``carried_noise``, :mod:`._noise_floor`): a realisation of the
+      driving channels' noise in the prediction; its Welch spectrum on the same segments,
+      median-smoothed, is added to the white floor bin by bin (the floor is then
+      coloured: the inverse setup's twice-differentiated displacement noise at the top of
+      the band is floor, not mismatch).
 
     The false-alarm rate is family-wise over the three families (Bonferroni: each is
     conservative for overlapping segments / correlated bins). It holds for white Gaussian
@@ -495,13 +504,23 @@ def locate_in_time(residual_raw, fs_hz: float, band_hz: float, noise_sigma: floa
     freq = np.fft.rfftfreq(seg, 1.0 / fs)
     p = np.abs(spec) ** 2 / (fs * np.sum(w ** 2)) * 2.0          # one-sided PSD, unit^2/Hz
     p0 = max(noise_sigma, 1e-300) ** 2 / fs * 2.0                  # white floor, unit^2/Hz
+    p0 = np.full(freq.size, p0)
+    if white_gain is not None:
+        p0 = np.maximum(p0 * np.asarray(white_gain(freq), float), 1e-300)
+    if carried_noise is not None:
+        from ._noise_floor import smoothed_psd
+        c = np.asarray(carried_noise, float)
+        if scored is not None:
+            c = c[idx[0]:idx[-1] + 1]
+        pc = np.abs(np.fft.rfft(np.stack([c[s:s + seg] * w for s in starts]), axis=1)) ** 2
+        p0 = p0 + smoothed_psd((pc / (fs * np.sum(w ** 2)) * 2.0).mean(axis=0))
     inb = (freq > 0) & (freq <= band_hz)
     m = int(inb.sum())
     # time windows: the in-band power of each *unwindowed* segment (rectangular: the DFT
     # bins of white noise are then independent, so the sum is exactly p0 chi^2_{2m} / 2;
     # Hann-windowed neighbours are correlated and the sum's tail is heavier)
     rect = np.abs(np.fft.rfft(np.stack([r[s:s + seg] for s in starts]), axis=1)) ** 2
-    stat_t = (rect[:, inb] / (fs * seg) * 2.0).sum(axis=1) / p0 * 2.0
+    stat_t = (rect[:, inb] / (fs * seg) * 2.0 / p0[inb]).sum(axis=1) * 2.0
     thr_t = stats.chi2.isf(alpha / 2 / len(starts), 2 * m)
     above_t = stat_t > thr_t
     windows = []
@@ -526,7 +545,7 @@ def locate_in_time(residual_raw, fs_hz: float, band_hz: float, noise_sigma: floa
         j = stop - 1
         kk = i + int(np.argmax(welch[i:j + 1]))
         bands.append(Band(float(max(freq[i] - df / 2, 0.0)), float(freq[j] + df / 2), int(i),
-                          int(j), float(welch[kk] / p0), float(freq[kk])))
+                          int(j), float(welch[kk] / p0[kk]), float(freq[kk])))
     # lines above the local continuum
     half = max(6, int(round(15.0 / df)))
     gap = max(2, int(round(3.0 / df)))
@@ -536,7 +555,7 @@ def locate_in_time(residual_raw, fs_hz: float, band_hz: float, noise_sigma: floa
     ratio = np.where(inb & np.isfinite(cont) & (cont > 0), welch / np.where(cont > 0, cont, 1), 0)
     thr_l = stats.chi2.isf(alpha / 4 / m, nu) / nu
     peaks = [q for q in fi if 1 <= q < freq.size - 1 and ratio[q] > thr_l
-             and welch[q] >= welch[q - 1] and welch[q] >= welch[q + 1] and welch[q] > thr_b * p0]
+             and welch[q] >= welch[q - 1] and welch[q] >= welch[q + 1] and welch[q] > thr_b * p0[q]]
     peaks = sorted(peaks, key=lambda q: -ratio[q])[:int(n_lines)]
     lines = [Band(float(freq[q] - df), float(freq[q] + df), None, None, float(ratio[q]),
                   float(freq[q])) for q in peaks]
@@ -545,13 +564,13 @@ def locate_in_time(residual_raw, fs_hz: float, band_hz: float, noise_sigma: floa
                        f"spectra ({seg / fs:.3g} s segments, 50 % overlap), Bonferroni",
                        None, None, None, float(noise_sigma))
     p_val = float(min(1.0, min(stats.chi2.sf(stat_t.max(), 2 * m) * len(starts) * 2,
-                               stats.chi2.sf(welch[inb].max() / p0 * nu, nu) * m * 4)))
+                               stats.chi2.sf((welch[inb] / p0[inb]).max() * nu, nu) * m * 4)))
     return Mismatch(tuple(sorted(windows, key=lambda x: -x.peak_z)),
                     tuple(lines + sorted(bands, key=lambda b: -b.peak_z)), alpha,
                     {"time_segment_chi2": float(thr_t / (2 * m)), "band_chi2": float(thr_b),
                      "line_over_continuum": float(thr_l)},
                     {"time_segment_chi2": float(stat_t.max() / (2 * m)),
-                     "band_chi2": float(welch[inb].max() / p0),
+                     "band_chi2": float((welch[inb] / p0[inb]).max()),
                      "line_over_continuum": float(ratio.max()) if ratio.size else 0.0},
                     p_val, noise, n_boot=1, resampling="none (analytic chi-square null, Bonferroni; n_boot=1: no replicates)",
                     method="short-time spectra vs measurement-noise floor",
@@ -985,10 +1004,25 @@ class TimeDiagnosisResult:
         return self.files
 
 
-def _mismatch_of(data, pred, fs, band_hz, alpha):
-    raw_res = data.raw - pred          # pred band-limited; out-of-band content is ignored below
+def _mismatch_of(data, pred, fs, band_hz, alpha, carried=None):
+    """Locate on the residual of the recording taken through the prediction's filter path.
+
+    The prediction is the band filter applied to the model's output, and, when sidecar
+    drive channels prescribe inputs, to those drives too: for a linear model the band
+    filter then acts *twice* on the prediction. The recording is put through the same
+    number of passes (:func:`._noise_floor.filter_passes`), so the band edge's filter
+    roll-off is no mismatch, and the white floor is shaped by the passes' gain; the noise
+    the drives carry in is added (``carried``, :func:`._noise_floor.carried_noise`).
+    """
+    from ._noise_floor import filter_passes, filtered_white_gain
+    passes = filter_passes(data)
+    rec = np.asarray(data.raw, float)
+    for _ in range(passes):
+        rec = sosfiltfilt(data.predictor.sos, rec)
     sigma = white_noise_sigma(data.raw)
-    return locate_in_time(raw_res, fs, band_hz, sigma, false_alarm_rate=alpha, scored=data.scored)
+    return locate_in_time(rec - pred, fs, band_hz, sigma, false_alarm_rate=alpha,
+                          scored=data.scored, carried_noise=carried,
+                          white_gain=filtered_white_gain(data.predictor.sos, fs, passes))
 
 
 def _candidates(hyps, model, mismatch, view, sim, exclude=(), force_scale=None, hold=None):
@@ -1105,7 +1139,9 @@ def diagnose_in_time(model, recording, *, channel=None, effects=None, jobs=1,
     steps, current, tried = [], data.model, set()
     base = fit_base(current, data, band, seed=seed)
     first_base = base
-    mm = _mismatch_of(data, base.predicted, recording.fs_hz, band, alpha)
+    from ._noise_floor import carried_noise
+    carried = carried_noise(data, base.model, seed=seed)
+    mm = _mismatch_of(data, base.predicted, recording.fs_hz, band, alpha, carried)
     mm_k = mm
     for k in range(int(max_steps)):
         if not mm_k.significant:
@@ -1128,7 +1164,7 @@ def diagnose_in_time(model, recording, *, channel=None, effects=None, jobs=1,
         tried.add((dec.best.effect, dec.best.where))
         base = fit_base(dec.best.model, data, band, seed=seed)
         # keep the candidate's fitted values (the refit of the accepted model starts there)
-        mm_k = _mismatch_of(data, base.predicted, recording.fs_hz, band, alpha)
+        mm_k = _mismatch_of(data, base.predicted, recording.fs_hz, band, alpha, carried)
         steps[-1].mismatch_after = mm_k
     current = base.model
     result = _assemble(model, recording, target, first_base, mm, steps, current, alpha, data)

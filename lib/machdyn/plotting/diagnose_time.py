@@ -56,7 +56,9 @@ def plot_time_residual_spectrogram(mismatch, *, unit="", prefix="", synthetic=Fa
     fig, axes = new_figure(1, 2, figsize=(11, 4.5), gridspec_kw={"width_ratios": [3, 1]})
     ax = axes[0]
     t, f, p = ex["segment_times_s"], ex["stft_freq_hz"], ex["stft"]
-    db = 10 * np.log10(np.maximum(p.T / ex["psd_floor"], 1e-3))
+    # the floor is white (a constant) or coloured (with the noise carried in by the drives)
+    floor = np.broadcast_to(np.asarray(ex["psd_floor"], float), np.shape(ex["psd_hz"]))
+    db = 10 * np.log10(np.maximum(p.T / np.interp(f, ex["psd_hz"], floor)[:, None], 1e-3))
     mesh = ax.pcolormesh(t, f, db, shading="auto", cmap="viridis")
     fig.colorbar(mesh, ax=ax, label="PSD / noise floor [dB]")
     for w in mismatch.windows:
@@ -71,7 +73,7 @@ def plot_time_residual_spectrogram(mismatch, *, unit="", prefix="", synthetic=Fa
     fr, ps = ex["psd_hz"], ex["psd"]
     keep = (fr > 0) & (fr <= f.max())
     ax.semilogx(ps[keep], fr[keep], color="k", lw=0.8, label="residual (Welch)")
-    ax.axvline(ex["psd_floor"], color="tab:red", lw=1, label="noise floor")
+    ax.semilogx(floor[keep], fr[keep], color="tab:red", lw=1, label="noise floor")
     for b in mismatch.bands:
         if b.lo_order is None:
             ax.axhline(b.peak_hz, color="tab:orange", lw=0.8, ls=":")
