@@ -38,7 +38,9 @@ def add_diagnose_parser(subparsers):
     p.add_argument("--seed", type=int, default=0, help="seed of the sign flips (default 0)")
     p.add_argument("--band", type=float, metavar="HZ", help="top of the band of interest, Hz")
     p.add_argument("--validation", metavar="REC", help="records without a cycle: a second "
-                   "recording held out for scoring (default: alternate blocks of --recording)")
+                   "recording held out for scoring (default: alternate blocks of --recording); "
+                   "its drive channels, and the channels the model's 'recorded' laws read, "
+                   "drive its prediction")
     p.add_argument("--hold", metavar="EFFECT.PARAM=VALUE", action="append", default=[],
                    help="fix a hypothesis parameter at a known SI value (repeatable), e.g. "
                         "coulomb_friction.mu=1e-4 for a constant-preload friction")
