@@ -179,6 +179,7 @@ def test_nonlinear_stiffness_fingerprint_is_odd_and_symmetric(bench):
 
 
 # ----------------------------------------------------------------------------- end to end
+@pytest.mark.slow          # ~4 min on the loaded 2-core machine (the diagnosis of 2 x 12 s at 2 kHz)
 def test_forward_setup_names_nonlinear_stiffness_with_a_held_out_gain(bench):
     """Fix (a) + (b): the linear first model, driven by its recorded force, held out on the
     validation record (its own force): ``nonlinear_stiffness`` is named (not ``backlash``),

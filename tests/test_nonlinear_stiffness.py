@@ -146,6 +146,8 @@ def test_fd_matches_reference_on_a_forced_damped_duffing(tmp_path):
     assert np.max(np.abs(lin.coordinate("x") - b)) > 0.1 * np.max(np.abs(b))
 
 
+@pytest.mark.slow          # compiles a new structure once (minutes on a loaded machine); the
+# fast set's tests/test_specialise.py covers nonlinear_spring on demo_belt_cam_impact_2dof
 def test_specialised_kernel_equals_generic(tmp_path):
     model = _model(tmp_path, c=4.0, harmonic=(25.0, 14.0), k2=2e6)
     gen = simulate(model, 0.05, dt_s=5e-6, kernel="generic")
