@@ -248,7 +248,7 @@ def test_inverse_setup_noise_floor_carries_the_differentiated_drive_noise(bench,
     assert main.significant
     c = carried_noise(data, data.model, seed=0)
     full = _mismatch_of(data, p, rec.fs_hz, BAND_HZ, 0.01, c)
-    f, fl = full.extra["psd_hz"], full.extra["psd_floor"]
+    f, fl = full.extra["psd_hz"], full.extra["psd_floor_with_drives"]
     # nothing located at the top of the band any more (main: the inertia-amplified noise
     # and the filter's roll-off there); what is left, 20-35 Hz at ~2 x the floor, is the
     # known remainder (see the report: the carried floor is short by ~3 x there)
@@ -257,7 +257,7 @@ def test_inverse_setup_noise_floor_carries_the_differentiated_drive_noise(bench,
     assert top_main and not top_full, (top_main, top_full)
     # the carried part of the floor: sigma_x^2 2/fs |k - m omega^2|^2 |H|^8 (stiffness at
     # low frequency, inertia at the top), against the exact transfer function
-    white = _mismatch_of(data, p, rec.fs_hz, BAND_HZ, 0.01).extra["psd_floor"]
+    white = _mismatch_of(data, p, rec.fs_hz, BAND_HZ, 0.01).extra["psd_floor_with_drives"]
     from scipy.signal import sosfreqz
     h2 = np.abs(sosfreqz(data.predictor.sos, worN=f, fs=rec.fs_hz)[1]) ** 2
     expect = (2 * sx ** 2 / rec.fs_hz * (b.k - b.m * (2 * np.pi * f) ** 2) ** 2

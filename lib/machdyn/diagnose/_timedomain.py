@@ -1005,24 +1005,41 @@ class TimeDiagnosisResult:
 
 
 def _mismatch_of(data, pred, fs, band_hz, alpha, carried=None):
-    """Locate on the residual of the recording taken through the prediction's filter path.
+    """Locate: the raw residual against the recording's white floor (windows, bands, lines),
+    with the bands and lines kept only where they also stand above the floor of the
+    driving channels.
 
-    The prediction is the band filter applied to the model's output, and, when sidecar
-    drive channels prescribe inputs, to those drives too: for a linear model the band
-    filter then acts *twice* on the prediction. The recording is put through the same
-    number of passes (:func:`._noise_floor.filter_passes`), so the band edge's filter
-    roll-off is no mismatch, and the white floor is shaped by the passes' gain; the noise
-    the drives carry in is added (``carried``, :func:`._noise_floor.carried_noise`).
+    The second test (:mod:`._noise_floor`) takes the recording through the prediction's
+    own filter path — the band filter acts on the prediction once more when band-limited
+    sidecar drives prescribe inputs (:func:`._noise_floor.filter_passes`) — against the
+    white floor shaped by that path's gain plus the noise the drives carry in
+    (``carried``, :func:`._noise_floor.carried_noise`). A band or line of the first test
+    with no overlap in the second is the drives' noise or the filter's roll-off at the
+    band edge (the inverse setup's "mode at the top of the band"), not mismatch, and
+    proposes no ``unmodelled_mode`` place. The time windows (and so whether a mismatch is
+    significant while any remains) are the first test's.
     """
     from ._noise_floor import filter_passes, filtered_white_gain
+    sigma = white_noise_sigma(data.raw)
+    mm = locate_in_time(data.raw - pred, fs, band_hz, sigma, false_alarm_rate=alpha,
+                        scored=data.scored)
     passes = filter_passes(data)
+    if carried is None and passes == 1:
+        return mm
     rec = np.asarray(data.raw, float)
     for _ in range(passes):
         rec = sosfiltfilt(data.predictor.sos, rec)
-    sigma = white_noise_sigma(data.raw)
-    return locate_in_time(rec - pred, fs, band_hz, sigma, false_alarm_rate=alpha,
-                          scored=data.scored, carried_noise=carried,
-                          white_gain=filtered_white_gain(data.predictor.sos, fs, passes))
+    col = locate_in_time(rec - pred, fs, band_hz, sigma, false_alarm_rate=alpha,
+                         scored=data.scored, carried_noise=carried,
+                         white_gain=filtered_white_gain(data.predictor.sos, fs, passes))
+
+    def confirmed(b):          # the band's peak lies in a band or line of the second test
+        return any(c.lo_hz <= b.peak_hz <= c.hi_hz for c in col.bands)
+    extra = dict(mm.extra)
+    extra.update(psd_floor_with_drives=col.extra["psd_floor"], psd_with_drives=col.extra["psd"],
+                 bands_not_above_drive_floor=[[b.lo_hz, b.hi_hz] for b in mm.bands
+                                              if not confirmed(b)])
+    return dataclasses.replace(mm, bands=tuple(b for b in mm.bands if confirmed(b)), extra=extra)
 
 
 def _candidates(hyps, model, mismatch, view, sim, exclude=(), force_scale=None, hold=None):
