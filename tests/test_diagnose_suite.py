@@ -17,7 +17,11 @@ from machdyn.diagnose._suite import (CASES, F_CYCLE_HZ, SuiteCase, build_case, e
 def test_cases_cover_the_vocabulary_the_pairs_and_both_stories():
     assert len(CASES) >= 10 and len({c.name for c in CASES}) == len(CASES)
     effects = {c.effect for c in CASES}
-    assert effects == set(EFFECTS)                   # every effect of the vocabulary once at least
+    # every effect of the vocabulary once at least, but nonlinear_stiffness (issue 13): its
+    # cases are out of sample (params/suites/diagnose_oos_paper1.yaml's cubic_spring, built
+    # with the core's nonlinear_spring, not with the hypothesis) and the SYNTHETIC Duffing
+    # bench (tests/test_diagnose_duffing_bench.py)
+    assert effects == set(EFFECTS) - {"nonlinear_stiffness"}
     # confusable pairs on the same place: backlash / hertz_contact on the cam-roller contact;
     # unmodelled_mode / profile_error both at 283 Hz (mode band and order 34 x 8.33 Hz)
     cam = {c.effect for c in CASES if c.place.get("element") == "cam_roller"}
