@@ -9,8 +9,12 @@ the record itself and the cycles by contiguous **blocks**:
   recording's time grid, and recording, drive and prediction see the *same* zero-phase
   low-pass at the band of interest ("parallel filtering": the band-limited recording is
   compared with the band-limited model, so encoder quantisation amplified by a double
-  derivative, or sensor noise above the band, never counts as mismatch). The first and last
-  ``2 / band`` seconds (filter and start transients) are not scored.
+  derivative, or sensor noise above the band, never counts as mismatch). The last
+  ``2 / band`` seconds (filter edge) are not scored, nor the first ``max(2 / band,
+  t_settle)`` seconds: ``t_settle`` is the settling rule of :mod:`._settling` (the model's
+  slowest decay: its start transient down to 0.1 %). A model's ``recorded`` drive laws
+  (an ``external_force`` read from a file) are re-read from each record it predicts
+  (:mod:`._recorded_drives`), so ``validation=`` works for them too.
 * **Residual** = recording - model, per sample; NRMSE is the raw-sample NRMSE of the
   band-limited signals (no averaging).
 * **Locate** (:func:`locate_in_time`): short-time spectra of the residual against the
@@ -56,7 +60,6 @@ from ._locate import Band, Mismatch, NoiseFloor, Window, _runs
 from ._metrics import effective_sample_size, nrmse
 from .hypotheses import HYPOTHESES, get_hypotheses
 from .hypotheses.base import CycleSimulation, Param, Place
-from .hypotheses.inputs import with_input_law
 
 __all__ = ["diagnose_in_time", "TimePredictor", "TimeData", "nominal_parameters",
            "locate_in_time", "fit_time_candidate", "TimeDiagnosisResult", "N_BLOCKS",
@@ -104,9 +107,8 @@ def _drive_laws(model, recording, sos) -> dict:
 
 
 def _driven(model, laws: dict):
-    for inp, law in laws.items():
-        model = with_input_law(model, inp, law)
-    return model
+    from ._recorded_drives import apply_drives
+    return apply_drives(model, laws)
 
 
 @dataclass(frozen=True)
@@ -219,7 +221,7 @@ class TimeData:
     raw : ndarray
         The compared channel as recorded (for the noise floor).
     scored : ndarray of bool
-        Samples scored (edges of ``2 / band`` s excluded).
+        Samples scored (filter edges and the settling time excluded).
     block : ndarray of int
         Block index per sample (-1: not scored).
     train : ndarray of bool
@@ -243,6 +245,7 @@ class TimeData:
     drives: dict
     validation: "TimeData | None" = None
     reference: object = None
+    drive_noise: dict = None
 
 
 def _check_band(recording, band_hz, label):
@@ -261,26 +264,32 @@ def _prepare(model, recording, target, band_hz, n_blocks, *, all_train=False, la
     _check_band(recording, band_hz, label)
     fs = float(recording.fs_hz)
     sos = _lowpass(band_hz, fs)
+    from ._recorded_drives import swapped_recorded_drives
+    from ._settling import settling_time_s
     laws = _drive_laws(model, recording, sos)
+    laws.update(swapped_recorded_drives(model, recording, label))
     driven = _driven(model, laws)
     raw = np.asarray(recording[target.channel], float)
     y = sosfiltfilt(sos, raw)
     n = raw.size
     trim = int(np.ceil(2.0 / band_hz * fs))
-    n_scored = n - 2 * trim
+    # the start transient of the simulation: excluded by the settling rule (_settling.py)
+    trim0 = max(trim, int(np.ceil(settling_time_s(driven, n / fs) * fs)))
+    n_scored = n - trim - trim0
     block_len = n_scored // int(n_blocks) if n_scored > 0 else 0
     min_block = int(np.ceil(max(8.0 / band_hz, 0.0) * fs))
     if n_scored <= 0 or block_len < max(min_block, 16):
-        need = (2 * trim + int(n_blocks) * max(min_block, 16)) / fs
+        need = (trim + trim0 + int(n_blocks) * max(min_block, 16)) / fs
         raise MachdynInputError(
             f"record of {n / fs:.4g} s is too short for a block split: {n_blocks} blocks of at "
             f"least {max(min_block, 16) / fs:.3g} s (8 periods of the band top {band_hz:g} Hz) "
-            f"plus {trim / fs:.3g} s at each end", file=label, field="time",
+            f"plus {trim0 / fs:.3g} s at the start (filter edge and settling) and "
+            f"{trim / fs:.3g} s at the end", file=label, field="time",
             fix=f"use a record of >= {need:.3g} s, fewer blocks (n_blocks >= "
                 f"{2 * MIN_HELDOUT_BLOCKS}), or a higher band")
     block = np.full(n, -1, int)
-    idx = np.arange(trim, trim + block_len * int(n_blocks))
-    block[idx] = (idx - trim) // block_len
+    idx = np.arange(trim0, trim0 + block_len * int(n_blocks))
+    block[idx] = (idx - trim0) // block_len
     blocks = [np.flatnonzero(block == b) for b in range(int(n_blocks))]
     scored = block >= 0
     if all_train:
@@ -291,8 +300,9 @@ def _prepare(model, recording, target, band_hz, n_blocks, *, all_train=False, la
     for b in train_b:
         train[b] = True
     pred = TimePredictor(target, fs, n, float(band_hz))
+    from ._noise_floor import drive_noise_sigmas
     return TimeData(y, raw, scored, block, train, train_b, held_b, pred, driven, laws,
-                    reference=model)
+                    reference=model, drive_noise=drive_noise_sigmas(model, recording, laws))
 
 
 # ------------------------------------------------------------------------------------
@@ -426,7 +436,8 @@ def white_noise_sigma(x) -> float:
 
 def locate_in_time(residual_raw, fs_hz: float, band_hz: float, noise_sigma: float, *,
                    false_alarm_rate: float = 0.01, segment_s: float | None = None,
-                   scored=None, n_lines: int = 3) -> Mismatch:
+                   scored=None, n_lines: int = 3, carried_noise=None,
+                   white_gain=None) -> Mismatch:
     """Where in time and in which bands a residual stands above the measurement-noise floor.
 
     * **Noise floor**: white Gaussian noise of standard deviation ``noise_sigma`` (from
@@ -443,6 +454,12 @@ def locate_in_time(residual_raw, fs_hz: float, band_hz: float, noise_sigma: floa
       (median over 3-15 Hz on either side: a lightly damped mode is a few Hz wide) by the
       same ``chi^2_nu`` rule at ``alpha / 4``; the strongest
       ``n_lines`` local maxima are reported as narrow bands (``lo_order`` None).
+
+    * **Carried noise** (``carried_noise``, :mod:`._noise_floor`): a realisation of the
+      driving channels' noise in the prediction; its Welch spectrum on the same segments,
+      median-smoothed, is added to the white floor bin by bin (the floor is then
+      coloured: the inverse setup's twice-differentiated displacement noise at the top of
+      the band is floor, not mismatch).
 
     The false-alarm rate is family-wise over the three families (Bonferroni: each is
     conservative for overlapping segments / correlated bins). It holds for white Gaussian
@@ -487,13 +504,23 @@ def locate_in_time(residual_raw, fs_hz: float, band_hz: float, noise_sigma: floa
     freq = np.fft.rfftfreq(seg, 1.0 / fs)
     p = np.abs(spec) ** 2 / (fs * np.sum(w ** 2)) * 2.0          # one-sided PSD, unit^2/Hz
     p0 = max(noise_sigma, 1e-300) ** 2 / fs * 2.0                  # white floor, unit^2/Hz
+    p0 = np.full(freq.size, p0)
+    if white_gain is not None:
+        p0 = np.maximum(p0 * np.asarray(white_gain(freq), float), 1e-300)
+    if carried_noise is not None:
+        from ._noise_floor import smoothed_psd
+        c = np.asarray(carried_noise, float)
+        if scored is not None:
+            c = c[idx[0]:idx[-1] + 1]
+        pc = np.abs(np.fft.rfft(np.stack([c[s:s + seg] * w for s in starts]), axis=1)) ** 2
+        p0 = p0 + smoothed_psd((pc / (fs * np.sum(w ** 2)) * 2.0).mean(axis=0))
     inb = (freq > 0) & (freq <= band_hz)
     m = int(inb.sum())
     # time windows: the in-band power of each *unwindowed* segment (rectangular: the DFT
     # bins of white noise are then independent, so the sum is exactly p0 chi^2_{2m} / 2;
     # Hann-windowed neighbours are correlated and the sum's tail is heavier)
     rect = np.abs(np.fft.rfft(np.stack([r[s:s + seg] for s in starts]), axis=1)) ** 2
-    stat_t = (rect[:, inb] / (fs * seg) * 2.0).sum(axis=1) / p0 * 2.0
+    stat_t = (rect[:, inb] / (fs * seg) * 2.0 / p0[inb]).sum(axis=1) * 2.0
     thr_t = stats.chi2.isf(alpha / 2 / len(starts), 2 * m)
     above_t = stat_t > thr_t
     windows = []
@@ -518,7 +545,7 @@ def locate_in_time(residual_raw, fs_hz: float, band_hz: float, noise_sigma: floa
         j = stop - 1
         kk = i + int(np.argmax(welch[i:j + 1]))
         bands.append(Band(float(max(freq[i] - df / 2, 0.0)), float(freq[j] + df / 2), int(i),
-                          int(j), float(welch[kk] / p0), float(freq[kk])))
+                          int(j), float(welch[kk] / p0[kk]), float(freq[kk])))
     # lines above the local continuum
     half = max(6, int(round(15.0 / df)))
     gap = max(2, int(round(3.0 / df)))
@@ -528,7 +555,7 @@ def locate_in_time(residual_raw, fs_hz: float, band_hz: float, noise_sigma: floa
     ratio = np.where(inb & np.isfinite(cont) & (cont > 0), welch / np.where(cont > 0, cont, 1), 0)
     thr_l = stats.chi2.isf(alpha / 4 / m, nu) / nu
     peaks = [q for q in fi if 1 <= q < freq.size - 1 and ratio[q] > thr_l
-             and welch[q] >= welch[q - 1] and welch[q] >= welch[q + 1] and welch[q] > thr_b * p0]
+             and welch[q] >= welch[q - 1] and welch[q] >= welch[q + 1] and welch[q] > thr_b * p0[q]]
     peaks = sorted(peaks, key=lambda q: -ratio[q])[:int(n_lines)]
     lines = [Band(float(freq[q] - df), float(freq[q] + df), None, None, float(ratio[q]),
                   float(freq[q])) for q in peaks]
@@ -537,13 +564,13 @@ def locate_in_time(residual_raw, fs_hz: float, band_hz: float, noise_sigma: floa
                        f"spectra ({seg / fs:.3g} s segments, 50 % overlap), Bonferroni",
                        None, None, None, float(noise_sigma))
     p_val = float(min(1.0, min(stats.chi2.sf(stat_t.max(), 2 * m) * len(starts) * 2,
-                               stats.chi2.sf(welch[inb].max() / p0 * nu, nu) * m * 4)))
+                               stats.chi2.sf((welch[inb] / p0[inb]).max() * nu, nu) * m * 4)))
     return Mismatch(tuple(sorted(windows, key=lambda x: -x.peak_z)),
                     tuple(lines + sorted(bands, key=lambda b: -b.peak_z)), alpha,
                     {"time_segment_chi2": float(thr_t / (2 * m)), "band_chi2": float(thr_b),
                      "line_over_continuum": float(thr_l)},
                     {"time_segment_chi2": float(stat_t.max() / (2 * m)),
-                     "band_chi2": float(welch[inb].max() / p0),
+                     "band_chi2": float((welch[inb] / p0[inb]).max()),
                      "line_over_continuum": float(ratio.max()) if ratio.size else 0.0},
                     p_val, noise, n_boot=1, resampling="none (analytic chi-square null, Bonferroni; n_boot=1: no replicates)",
                     method="short-time spectra vs measurement-noise floor",
@@ -977,10 +1004,42 @@ class TimeDiagnosisResult:
         return self.files
 
 
-def _mismatch_of(data, pred, fs, band_hz, alpha):
-    raw_res = data.raw - pred          # pred band-limited; out-of-band content is ignored below
+def _mismatch_of(data, pred, fs, band_hz, alpha, carried=None):
+    """Locate: the raw residual against the recording's white floor (windows, bands, lines),
+    with the bands and lines kept only where they also stand above the floor of the
+    driving channels.
+
+    The second test (:mod:`._noise_floor`) takes the recording through the prediction's
+    own filter path — the band filter acts on the prediction once more when band-limited
+    sidecar drives prescribe inputs (:func:`._noise_floor.filter_passes`) — against the
+    white floor shaped by that path's gain plus the noise the drives carry in
+    (``carried``, :func:`._noise_floor.carried_noise`). A band or line of the first test
+    with no overlap in the second is the drives' noise or the filter's roll-off at the
+    band edge (the inverse setup's "mode at the top of the band"), not mismatch, and
+    proposes no ``unmodelled_mode`` place. The time windows (and so whether a mismatch is
+    significant while any remains) are the first test's.
+    """
+    from ._noise_floor import filter_passes, filtered_white_gain
     sigma = white_noise_sigma(data.raw)
-    return locate_in_time(raw_res, fs, band_hz, sigma, false_alarm_rate=alpha, scored=data.scored)
+    mm = locate_in_time(data.raw - pred, fs, band_hz, sigma, false_alarm_rate=alpha,
+                        scored=data.scored)
+    passes = filter_passes(data)
+    if carried is None and passes == 1:
+        return mm
+    rec = np.asarray(data.raw, float)
+    for _ in range(passes):
+        rec = sosfiltfilt(data.predictor.sos, rec)
+    col = locate_in_time(rec - pred, fs, band_hz, sigma, false_alarm_rate=alpha,
+                         scored=data.scored, carried_noise=carried,
+                         white_gain=filtered_white_gain(data.predictor.sos, fs, passes))
+
+    def confirmed(b):          # the band's peak lies in a band or line of the second test
+        return any(c.lo_hz <= b.peak_hz <= c.hi_hz for c in col.bands)
+    extra = dict(mm.extra)
+    extra.update(psd_floor_with_drives=col.extra["psd_floor"], psd_with_drives=col.extra["psd"],
+                 bands_not_above_drive_floor=[[b.lo_hz, b.hi_hz] for b in mm.bands
+                                              if not confirmed(b)])
+    return dataclasses.replace(mm, bands=tuple(b for b in mm.bands if confirmed(b)), extra=extra)
 
 
 def _candidates(hyps, model, mismatch, view, sim, exclude=(), force_scale=None, hold=None):
@@ -1097,7 +1156,9 @@ def diagnose_in_time(model, recording, *, channel=None, effects=None, jobs=1,
     steps, current, tried = [], data.model, set()
     base = fit_base(current, data, band, seed=seed)
     first_base = base
-    mm = _mismatch_of(data, base.predicted, recording.fs_hz, band, alpha)
+    from ._noise_floor import carried_noise
+    carried = carried_noise(data, base.model, seed=seed)
+    mm = _mismatch_of(data, base.predicted, recording.fs_hz, band, alpha, carried)
     mm_k = mm
     for k in range(int(max_steps)):
         if not mm_k.significant:
@@ -1120,7 +1181,7 @@ def diagnose_in_time(model, recording, *, channel=None, effects=None, jobs=1,
         tried.add((dec.best.effect, dec.best.where))
         base = fit_base(dec.best.model, data, band, seed=seed)
         # keep the candidate's fitted values (the refit of the accepted model starts there)
-        mm_k = _mismatch_of(data, base.predicted, recording.fs_hz, band, alpha)
+        mm_k = _mismatch_of(data, base.predicted, recording.fs_hz, band, alpha, carried)
         steps[-1].mismatch_after = mm_k
     current = base.model
     result = _assemble(model, recording, target, first_base, mm, steps, current, alpha, data)
