@@ -260,8 +260,22 @@ def test_brfd_full_vocabulary_names_coulomb_friction_then_backlash(stem):
     res = diagnose_in_time(BRFD_MODEL, BRFD_DIR / f"{stem}.csv", channel="friction_force",
                            band_hz=BRFD_BAND_HZ, progress=False, jobs=2,
                            hold={"coulomb_friction.friction_coefficient": 1e-4})
-    seq = [s.decision.best for s in res.steps if s.decision.best is not None]
-    assert [f.effect for f in seq[:2]] == ["coulomb_friction", "backlash"]
+    first, second = res.steps[0].decision, res.steps[1].decision
+    assert first.verdict == "missing_physics" and first.best.effect == "coulomb_friction"
+    # step 2: the clearance. With `nonlinear_stiffness` in the vocabulary (issue 13) a cubic
+    # imitates the clearance's engagement ramp on the 1 Hz record (measured: backlash
+    # 0.2483 -> 0.1873, BIC -54.9; cubic 0.2483 -> 0.1819, BIC -54.7): the decision rules
+    # then report the tie as `ambiguous` (issue 13 section 2: better than a wrong name). The
+    # right physics must be named or be among the tied, with its documented values.
+    if second.verdict == "ambiguous":
+        tied = {f.effect for f in second.tied}
+        assert "backlash" in tied and tied <= {"backlash", "nonlinear_stiffness"}, tied
+        clearance = next(f for f in second.tied if f.effect == "backlash")
+    else:
+        assert second.verdict == "missing_physics" and second.best.effect == "backlash"
+        clearance = second.best
+    seq = [first.best, clearance] + [s.decision.best for s in res.steps[2:]
+                                     if s.decision.best is not None]
     gap = seq[1].params["clearance_total"]["value"] / INCH_M
     assert 0.15 <= gap <= 0.25
     fc_kip = seq[1].params["diag_friction_band.seal_force"]["value"] / 4448.2216152605
