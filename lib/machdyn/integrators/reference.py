@@ -233,7 +233,23 @@ def integrate_reference(cm, times_s, *, method="LSODA", rtol=1e-9, atol=None, ma
         return t + max(1e-12, 1e-9 * max(abs(t), 1e-3))
 
     def _advance(yy, ta, tb, md):
-        return yy + (tb - ta) * rhs(ta, yy, md)
+        """Explicit Euler hair step from ``ta`` to ``tb`` in modes ``md``.
+
+        Output samples that fall inside the hair (``ta < t_i < tb``, after the last one
+        recorded) are recorded on the same straight line: the next solve_ivp segment
+        starts at ``tb`` and would never see them (issue 13: a gap event located a
+        rounding error before a sample time lost that sample).
+        """
+        f = rhs(ta, yy, md)
+        lo = np.searchsorted(times, ta, "left")
+        if seg_t:
+            lo = max(lo, np.searchsorted(times, seg_t[-1][-1], "right"))
+        inside = times[lo:np.searchsorted(times, tb, "left")]
+        if inside.size:
+            seg_t.append(inside)
+            seg_y.append(yy + (inside - ta)[:, None] * f)
+            seg_modes.append(md)
+        return yy + (tb - ta) * f
 
     n_gap_events = 0
     seg_t, seg_y, seg_modes = [], [], []
@@ -243,6 +259,14 @@ def integrate_reference(cm, times_s, *, method="LSODA", rtol=1e-9, atol=None, ma
     stalled = 0
     kwargs = {} if max_step is None else {"max_step": max_step}
     while True:
+        if t0 >= t_end:
+            # a hair step reached the end: the samples inside it are recorded (``_advance``),
+            # one exactly at its end is this state
+            if t0 == t_end and (not seg_t or seg_t[-1][-1] < t_end):
+                seg_t.append(np.array([t_end]))
+                seg_y.append(y[None, :].copy())
+                seg_modes.append(dict(modes))
+            break
         # a segment may start with a stuck element already over capacity (e.g. right after a
         # contact closed and its damper switched on): release it before integrating
         for e in sys.fric:
