@@ -6,8 +6,10 @@ enough for the fast suite and checked against its closed form:
 * a gap contact that changes state a rounding error before an output sample time: the
   sample fell inside the hair step past the event and was lost ("reference produced 1600
   of 1601 samples"; seen on ``dev_k3_slope`` and on a one-sided ``gap_contact`` drop);
-* a friction event root that scipy's bracket cannot see (no sign change): see
-  ``test_friction_event_exactly_at_a_restart``.
+* an event function a rounding error from zero at a step end: solve_ivp saw the sign
+  change between its two states, but its dense output (LSODA) had one sign on the whole
+  step, and scipy's brentq raised "f(a) and f(b) must have different signs" (seen on
+  ``dev_k3_slope`` at g = 9e-18 m and on ``test_null_damping_off``).
 """
 from __future__ import annotations
 
@@ -73,3 +75,41 @@ def test_gap_event_inside_the_hair_before_the_last_sample(after_touch_s):
     out = integrate_reference(_drop().compile(), times, rtol=1e-10)
     np.testing.assert_allclose(out["positions"][:, 0], X0 - V0 * times, atol=1e-12)
     np.testing.assert_allclose(out["velocities"][:, 0], -V0, rtol=1e-9)
+
+
+def _biased_dense_output_case():
+    """A step [t_old, t] whose dense output is lifted by 1e-17 (as LSODA's, which does not
+    pass exactly through the step's states): the event g = y crosses zero at t_old
+    between the states (g(y_old) = -1e-17) but not on the dense output."""
+    t_old, t = 3.7143406209389855, 3.7143406209390175
+    slope = 1.752429852706211e-15 / (t - t_old)
+
+    def sol(tt):
+        return np.array([9.158120225713495e-18 + slope * (tt - t_old)])
+
+    def event(tt, y):
+        return y[0]
+    return event, sol, t_old, t
+
+
+def test_event_root_without_a_sign_change_on_the_dense_output():
+    import scipy.integrate._ivp.ivp as ivp
+    from machdyn.integrators.reference import _event_root, _robust_event_roots
+    event, sol, t_old, t = _biased_dense_output_case()
+    with pytest.raises(ValueError, match="different signs"):     # scipy alone
+        ivp.solve_event_equation(event, sol, t_old, t)
+    # the crossing is at the end where g is a rounding error (t_old), not the other one
+    assert _event_root(ivp.solve_event_equation, event, sol, t_old, t) == t_old
+    flipped = (lambda tt, y: -event(tt, y))
+    assert _event_root(ivp.solve_event_equation, flipped, sol, t_old, t) == t_old
+    # with a sign change: scipy's own root, unchanged
+    def shifted(tt):
+        return sol(tt) - 0.5 * sol(t)
+    root = _event_root(ivp.solve_event_equation, event, shifted, t_old, t)
+    assert root == ivp.solve_event_equation(event, shifted, t_old, t)
+    assert t_old < root < t
+    # the replacement is scoped to the reference path's solve_ivp calls
+    original = ivp.solve_event_equation
+    with _robust_event_roots():
+        assert ivp.solve_event_equation(event, sol, t_old, t) == t_old
+    assert ivp.solve_event_equation is original

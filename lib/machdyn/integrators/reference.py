@@ -19,7 +19,11 @@ force reaches the capacity. solve_ivp is restarted at every switch.
 """
 from __future__ import annotations
 
+import contextlib
+import functools
+
 import numpy as np
+import scipy.integrate._ivp.ivp as _ivp
 from scipy.integrate import solve_ivp
 
 from machdyn.elements import base as B
@@ -33,6 +37,42 @@ _ENDPOINT = endpoint_state.py_func
 _MAX_HAIRS = 64
 #: friction switches in a row at one instant before the integration gives up (chattering)
 _MAX_STALLED_SWITCHES = 50
+
+
+def _event_root(original, event, sol, t_old, t):
+    """Root of an event function in the step ``[t_old, t]`` (scipy's
+    ``solve_event_equation``), also when the bracket shows no sign change.
+
+    solve_ivp flags an event from the sign of ``g`` at the step's two *states* but
+    bisects ``g(sol(t))`` on the step's *dense output*, which LSODA does not make equal
+    to the states at the ends. An event function that is a rounding error from zero at a
+    step end (issue 13: a gap contact met at ``g = 9e-18 m`` in a run of 3e-14 s steps,
+    case ``dev_k3_slope``) can then have one sign on the whole bracket, and scipy's brentq
+    raises "f(a) and f(b) must have different signs". The crossing is then at that end,
+    within the dense output's error: it is returned (the end of smaller ``|g|``).
+    Otherwise scipy's own root.
+    """
+    g_a = event(t_old, sol(t_old))
+    g_b = event(t, sol(t))
+    if g_a * g_b > 0.0:
+        return t_old if abs(g_a) <= abs(g_b) else t
+    return original(event, sol, t_old, t)
+
+
+@contextlib.contextmanager
+def _robust_event_roots():
+    """Within the block, solve_ivp locates events with :func:`_event_root` (scipy's
+    private ``solve_event_equation`` replaced and restored; left alone if a scipy version
+    does not have it)."""
+    original = getattr(_ivp, "solve_event_equation", None)
+    if original is None:
+        yield
+        return
+    _ivp.solve_event_equation = functools.partial(_event_root, original)
+    try:
+        yield
+    finally:
+        _ivp.solve_event_equation = original
 
 
 class _System:
@@ -280,8 +320,10 @@ def integrate_reference(cm, times_s, *, method="LSODA", rtol=1e-9, atol=None, ma
         teval = times[(times >= t0) & (times <= t_end)]
         if seg_t and teval.size and teval[0] <= seg_t[-1][-1]:
             teval = teval[teval > seg_t[-1][-1]]
-        sol = solve_ivp(rhs, (t0, t_end), y, method=method, t_eval=teval, rtol=rtol, atol=atol,
-                        events=[ev for _, ev in evs] or None, args=(md,), **kwargs)
+        with _robust_event_roots():
+            sol = solve_ivp(rhs, (t0, t_end), y, method=method, t_eval=teval, rtol=rtol,
+                            atol=atol, events=[ev for _, ev in evs] or None, args=(md,),
+                            **kwargs)
         if sol.status < 0:
             raise RuntimeError(f"solve_ivp failed after t = {t0}: "
                                f"{sol.message}")
