@@ -12,7 +12,9 @@ Measured on paper 1's reduced 3-dof model (params/models/dalpiaz1992_3dof.yaml),
 
 1. per step: the kernel specialised to the model's structure / a numba kernel of the same
    model written by hand (``benchmarks/handwritten_dalpiaz1992.py``), same step and output
-   rate; target <= 1.5 (and the generic kernel / hand-written, for context);
+   rate; target <= 1.5 (and the generic kernel / hand-written, for context); CPU time of
+   this process, best of 7 interleaved rounds (wall time on a shared machine is mostly
+   waiting for a core);
 2. ``simulate(model, 1.2, output_rate_hz=20000)`` end to end (input sampling, kernel,
    decimation and reading the y3 acceleration) per revolution / 1 ms target;
 3. equal accuracy: max|d y3''|/max|y3''| < 1 % against a tight reference (solve_ivp,
@@ -92,6 +94,21 @@ def _timed(fn, repeat=3, cpu=None):
     return best, res
 
 
+def _interleaved_cpu(fns, repeat):
+    """Best CPU time of this process (``time.process_time``) per function over ``repeat``
+    rounds, the functions called in turn within each round (so a change of the machine's
+    load hits all of them alike), and each one's last result: ``({name: s}, {name: result})``.
+    """
+    best = {k: np.inf for k in fns}
+    res = {}
+    for _ in range(repeat):
+        for k, fn in fns.items():
+            c0 = time.process_time()
+            res[k] = fn()
+            best[k] = min(best[k], time.process_time() - c0)
+    return best, res
+
+
 def main(argv=None, out=print):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--smoke", action="store_true",
@@ -137,9 +154,16 @@ def main(argv=None, out=print):
 
     reps = 2 if smoke else 5
     nodes = hertz_nodes(cm)     # the yardstick solves the Hertz contact as the library does
-    t_hand, o_hand = _timed(lambda: hand_run(nodes), reps)
-    t_spec, o_spec = _timed(lambda: kernel_run(spec), reps)
-    t_gen, o_gen = _timed(lambda: kernel_run(fd_kernel), reps)
+    for fn in (lambda: hand_run(nodes), hand_run, lambda: kernel_run(spec),
+               lambda: kernel_run(fd_kernel)):
+        fn()                    # compiled before any timing
+    # CPU time of this process, best of N interleaved rounds (the machine is shared: wall
+    # time includes waiting for a core, and the four kernels must see the same load)
+    t_k, o_k = _interleaved_cpu({"hand": lambda: hand_run(nodes), "spec": lambda: kernel_run(spec),
+                                 "gen": lambda: kernel_run(fd_kernel), "scratch": hand_run},
+                                2 if smoke else 7)
+    t_hand, t_spec, t_gen, t_scr = t_k["hand"], t_k["spec"], t_k["gen"], t_k["scratch"]
+    o_hand, o_spec, o_gen, o_scr = o_k["hand"], o_k["spec"], o_k["gen"], o_k["scratch"]
     scale = np.max(np.abs(o_gen), axis=0)
     scale[scale == 0] = 1.0
     agree = float(np.max(np.abs(o_hand - o_spec) / scale))
@@ -148,16 +172,15 @@ def main(argv=None, out=print):
         raise RuntimeError(f"kernels disagree: hand-written vs specialised {agree:.3g}, "
                            f"specialised vs generic {agree_gen:.3g} (max rel, all channels)")
     steps_rev = REV_S / dt
-    rows.append(("per step: specialised kernel / hand-written numba kernel (<= 1.5)",
+    rows.append(("per step (CPU): specialised kernel / hand-written numba kernel (<= 1.5)",
                  t_spec / t_hand, f"{t_spec / n * 1e9:.0f} vs {t_hand / n * 1e9:.0f} ns/step, "
                  f"{n} steps of {dt * 1e6:.1f} us (the automatic step); outputs agree to "
                  f"{agree:.1g} (all 28 channels)"))
-    rows.append(("per step: generic kernel / hand-written numba kernel", t_gen / t_hand,
+    rows.append(("per step (CPU): generic kernel / hand-written numba kernel", t_gen / t_hand,
                  f"{t_gen / n * 1e9:.0f} ns/step; specialised == generic bit for bit"))
     # what the Hertz solve from the root-node table saves: the hand-written kernel without it
-    t_scr, o_scr = _timed(hand_run, reps)
     agree_scr = float(np.max(np.abs(o_hand - o_scr) / scale))
-    rows.append(("per step: hand-written, Hertz from the root-node table / from scratch",
+    rows.append(("per step (CPU): hand-written, Hertz from root-node table / scratch",
                  t_hand / t_scr, f"{t_scr / n * 1e9:.0f} ns/step from scratch, "
                  f"{t_hand / n * steps_rev * 1e3:.2f} vs {t_scr / n * steps_rev * 1e3:.2f} "
                  f"ms/rev; outputs agree to {agree_scr:.1g} (round-off, grown by the contacts)"))

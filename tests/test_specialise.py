@@ -9,6 +9,8 @@ compiles once (~20 s on the shared 2-core machine), then loads from the disk cac
 """
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 import yaml
@@ -104,10 +106,34 @@ def test_generated_source_binds_the_structure():
     cm = load_model(resolve("params/models/dalpiaz1992_3dof.yaml")).compile()
     src = S.kernel_source(S.structure_key(cm))
     assert "def element_force_0(" in src and "def friction_step_3(" in src
-    assert "endpoint_input(ea_idx[0]" in src      # cam_roller: a = the cam input
-    assert "endpoint_coupled(ea_idx[2]" in src    # rod: a = the coupled y2
+    assert re.search(r"endpoint_input\(ipv\[\d+\]", src)      # cam_roller: a = the cam input
+    assert re.search(r"endpoint_coupled\(ipv\[\d+\]", src)    # rod: a = the coupled y2
     assert "def fd_kernel(" in src
     compile(src, "generated", "exec")
+    # sizes are structure: bound to literals in the copied loop (3 dofs, 28 channels)
+    assert "    n_dof = 3\n" in src and "    n_ch = 28\n" in src
+    # values stay arrays, read once per call into the tuples fpv/ipv: no read of a value
+    # array at a literal index is left anywhere else in the module
+    fill = [ln for ln in src.splitlines() if ln.lstrip().startswith(("fpv = (", "ipv = ("))]
+    assert len(fill) == 2 and "el_fp[2, 0]" in fill[0] and "ea_idx[0]" in fill[1]
+    rest = "\n".join(ln for ln in src.splitlines() if ln not in fill)
+    assert not re.search(r"\b(el_fp|el_ip)\[\d+, \d+\]|\b(ea_idx|eb_idx)\[\d+\]", rest)
+
+
+def test_specialised_kernel_refuses_arrays_of_another_structure():
+    """The sizes are compiled in: a call with another model's arrays raises, never reads
+    out of bounds."""
+    from machdyn.integrators.fd_kernel import channel_count, work_buffer
+    cm = load_model(resolve("params/models/dalpiaz1992_3dof.yaml")).compile()
+    kern = S.specialised_kernel(cm)
+    n, nch = 40, channel_count(cm.mass.size, cm.n_couplings, cm.el_type.size, 1)
+    x = np.zeros((1, n + 1))
+    args = (1e-5, n, 4, cm.mass, cm.w_init, cm.v_init, x, x, x, np.zeros((0, n + 1)),
+            *cm.fd_arrays, np.zeros((0, 0)))
+    wk = work_buffer(cm.mass.size, cm.n_couplings, cm.el_type.size, 1, 0)
+    assert kern(*args, np.zeros((n // 4, nch)), wk) == n // 4
+    with pytest.raises(ValueError, match="another structure"):
+        kern(*args, np.zeros((n // 4, nch + 1)), wk)
 
 
 def test_result_histories_are_assembled_only_when_read():

@@ -160,6 +160,20 @@ def _central_velocity(kind, idx, wn, wm1, inv2dt, vin):
     return 0.0
 
 
+@njit(cache=True, _nrt=False, inline="always")
+def _implicit_damper(m, imp_ab, imp_c, wn, wm1, inv2dt, vin):
+    """Implicit damper ``m``: its endpoints ``(a_kind, a_idx, b_kind, b_idx)``, the relative
+    central velocity ``du`` [m/s or rad/s] of its endpoints with the dof positions ``wn``
+    at step k+1, and its force ``f = -c du`` on endpoint b [N or N m]."""
+    ak = imp_ab[m, IMP_A_KIND]
+    ai = imp_ab[m, IMP_A_IDX]
+    bk = imp_ab[m, IMP_B_KIND]
+    bi = imp_ab[m, IMP_B_IDX]
+    du = _central_velocity(bk, bi, wn, wm1, inv2dt, vin) - \
+        _central_velocity(ak, ai, wn, wm1, inv2dt, vin)
+    return ak, ai, bk, bi, du, damper_force(du, imp_c[m])
+
+
 @njit(cache=True, _nrt=False)
 def implicit_damping(dt2, inv2dt, mass, w, wm1, vin, imp_ab, imp_c, imp_dofs, imp_G,
                      Q, R, F, wn, fd, dl, p_d):
@@ -200,13 +214,7 @@ def implicit_damping(dt2, inv2dt, mass, w, wm1, vin, imp_ab, imp_c, imp_dofs, im
         wn[i] = 2.0 * w[i] - wm1[i] + dt2 * Q[i] / mass[i]
         fd[i] = 0.0
     for m in range(n_imp):
-        ak = imp_ab[m, IMP_A_KIND]
-        ai = imp_ab[m, IMP_A_IDX]
-        bk = imp_ab[m, IMP_B_KIND]
-        bi = imp_ab[m, IMP_B_IDX]
-        du = _central_velocity(bk, bi, wn, wm1, inv2dt, vin) - \
-            _central_velocity(ak, ai, wn, wm1, inv2dt, vin)
-        f = damper_force(du, imp_c[m])
+        ak, ai, bk, bi, du, f = _implicit_damper(m, imp_ab, imp_c, wn, wm1, inv2dt, vin)
         if bk == B.END_DOF:
             fd[bi] += f
         if ak == B.END_DOF:
@@ -219,13 +227,7 @@ def implicit_damping(dt2, inv2dt, mass, w, wm1, vin, imp_ab, imp_c, imp_dofs, im
     for r in range(nd):
         wn[imp_dofs[r]] += dl[r]
     for m in range(n_imp):
-        ak = imp_ab[m, IMP_A_KIND]
-        ai = imp_ab[m, IMP_A_IDX]
-        bk = imp_ab[m, IMP_B_KIND]
-        bi = imp_ab[m, IMP_B_IDX]
-        du = _central_velocity(bk, bi, wn, wm1, inv2dt, vin) - \
-            _central_velocity(ak, ai, wn, wm1, inv2dt, vin)
-        f = damper_force(du, imp_c[m])
+        ak, ai, bk, bi, du, f = _implicit_damper(m, imp_ab, imp_c, wn, wm1, inv2dt, vin)
         if bk == B.END_DOF:
             Q[bi] += f
         elif bk == B.END_INPUT:

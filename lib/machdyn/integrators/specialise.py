@@ -25,8 +25,9 @@ on every shipped model).
 The *structure* (:func:`structure_key`) is what the generated code depends on: per element
 its type, endpoint kinds, the kind of its k(s) table coordinate (or none), contact law,
 squeeze film flag; per friction element the kind of its normal-force table coordinate and
-which of N(s), ratio(s), normal-from-element it has. Numbers of dofs, inputs, couplings
-and signals, and all values (stiffness, clearance, masses, table nodes, which table or
+which of N(s), ratio(s), normal-from-element it has; and the numbers of dofs, inputs,
+couplings, external force signals and implicit dampers (bound to literals in the copied
+time loop, :func:`_fold_counts`: its loops have constant trip counts). All values (stiffness, clearance, masses, table nodes, which table or
 endpoint index) stay arrays, so an edited variant with the same structure runs the same
 compiled code (one numba signature, like the generic kernel).
 
@@ -97,7 +98,8 @@ def structure_key(cm) -> tuple:
     tuple
         One tuple per element: ``("e", type, a_kind, b_kind, k_kind, hertz, squeeze)`` for
         a non-friction element (``k_kind`` -1 for a constant k), ``("f", a_kind, n_kind,
-        has_n_table, has_ratio_table, has_ref)`` for Coulomb friction.
+        has_n_table, has_ratio_table, has_ref)`` for Coulomb friction; then ``("n", n_dof,
+        n_in, n_cp, n_ext, n_imp)``, the sizes.
     """
     key = []
     for e in range(cm.el_type.size):
@@ -110,7 +112,46 @@ def structure_key(cm) -> tuple:
             k_kind = int(ip[B.IP_K_COORD_KIND]) if ip[B.IP_K_TABLE] >= 0 else -1
             key.append(("e", int(cm.el_type[e]), int(cm.ea_kind[e]), int(cm.eb_kind[e]),
                         k_kind, int(ip[B.IP_HERTZ]), int(ip[B.IP_SQUEEZE])))
+    key.append(("n", int(cm.mass.size), len(cm.model.inputs), int(cm.n_couplings),
+                len(cm.ext_laws), int(cm.imp_c.size)))
     return tuple(key)
+
+
+#: the kernel's size variables (``fd_kernel``'s first assignments) and where the structure
+#: key's count tuple ``("n", n_dof, n_in, n_cp, n_ext, n_imp)`` holds each; ``n_ch`` follows
+_COUNTS = {"n_dof": 1, "n_in": 2, "n_cp": 3, "n_ext": 4, "n_imp": 5}
+#: the array each size is read from in the generic kernel (checked on entry)
+_COUNT_ARRAYS = {"n_dof": "mass.shape[0]", "n_in": "in_x.shape[0]", "n_cp": "cp_master.shape[0]",
+                 "n_ext": "ext_f.shape[0]", "n_imp": "imp_c.shape[0]", "n_el": "el_type.shape[0]",
+                 "n_ch": "out.shape[1]"}
+
+
+def _fold_counts(kernel_src, sizes) -> str:
+    """``fd_kernel``'s source with its size variables (``n_dof = mass.shape[0]`` ...) bound to
+    the structure's literals, so its loops over dofs, inputs, couplings, elements and output
+    channels have constant trip counts (unrolled) and absent parts (external forces,
+    implicit dampers) vanish; a guard on entry refuses arrays of another structure."""
+    tree = ast.parse(kernel_src)
+    fdef = tree.body[0]
+    seen = set()
+    for node in fdef.body:
+        if isinstance(node, ast.Assign) and len(node.targets) == 1 and \
+                isinstance(node.targets[0], ast.Name) and node.targets[0].id in sizes:
+            name = node.targets[0].id
+            if ast.unparse(node.value) != _COUNT_ARRAYS[name]:
+                raise RuntimeError(f"fd_kernel's {name} is not {_COUNT_ARRAYS[name]}")
+            node.value = ast.Constant(sizes[name])
+            seen.add(name)
+    if seen != set(sizes):
+        raise RuntimeError(f"fd_kernel does not assign {sorted(set(sizes) - seen)}")
+    cond = " or ".join(f"{_COUNT_ARRAYS[k]} != {v}" for k, v in sizes.items())
+    guard = ast.parse(f"if {cond}:\n    raise ValueError('specialised kernel: arrays of "
+                      f"another structure')").body[0]
+    body = fdef.body
+    i0 = 1 if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) \
+        else 0
+    fdef.body = body[:i0] + [guard] + body[i0:]
+    return ast.unparse(ast.fix_missing_locations(tree))
 
 
 _ARRAYS = ("w, v, xin, vin, fext, ea_idx, eb_idx, el_fp, el_ip, cp_master, cp_table, cp_c0, "
@@ -149,10 +190,57 @@ class _Bind(ast.NodeTransformer):
         return node
 
 
-def _bound(fn, name, **consts) -> str:
+#: per-element value arrays whose reads at literal indices are loaded once per kernel call
+#: into a tuple (``fpv`` for the float array, ``ipv`` for the int ones): see :class:`_Hoist`
+_HOISTED = {"el_fp": "fpv", "el_ip": "ipv", "ea_idx": "ipv", "eb_idx": "ipv"}
+
+
+class _Hoist(ast.NodeTransformer):
+    """Reads of the model's per-element value arrays at literal indices (``el_fp[2, 0]``,
+    ``eb_idx[3]`` — literal once the structure is bound) become items of two tuples
+    filled once per kernel call, ``fpv`` and ``ipv``.
+
+    The values stay arrays passed at run time (an edited variant runs the same machine
+    code); only *where* the kernel reads them changes: numba gives LLVM no aliasing
+    information, so a read of ``el_fp`` after any store into the force arrays is repeated
+    every step, while a tuple item stays in a register. ``slots`` maps ``(array, index)``
+    to the tuple position, shared by every function of one generated module."""
+
+    def __init__(self, slots):
+        self.slots = slots
+
+    def visit_Subscript(self, node):
+        self.generic_visit(node)
+        if not (isinstance(node.ctx, ast.Load) and isinstance(node.value, ast.Name)
+                and node.value.id in _HOISTED):
+            return node
+        idx = node.slice.elts if isinstance(node.slice, ast.Tuple) else [node.slice]
+        if not all(isinstance(i, ast.Constant) and isinstance(i.value, int) for i in idx):
+            return node
+        arr = node.value.id
+        key = (arr, tuple(i.value for i in idx))
+        tup = self.slots.setdefault(_HOISTED[arr], {})
+        pos = tup.setdefault(key, len(tup))
+        return ast.copy_location(ast.Subscript(ast.Name(_HOISTED[arr], ast.Load()),
+                                               ast.Constant(pos), ast.Load()), node)
+
+
+def _hoisted_tuples(slots) -> str:
+    """The kernel's statements that fill ``fpv`` and ``ipv`` (see :class:`_Hoist`)."""
+    lines = []
+    for name, dummy in (("fpv", "0.0"), ("ipv", "0")):
+        items = sorted(slots.get(name, {}).items(), key=lambda kv: kv[1])
+        reads = [f"{arr}[{', '.join(str(i) for i in idx)}]" for (arr, idx), _ in items]
+        lines.append(f"{name} = ({', '.join(reads or [dummy])},)")
+    return "\n".join(lines)
+
+
+def _bound(fn, name, slots=None, **consts) -> str:
     """Source of ``fn`` (an element function) with the arguments ``consts`` bound to
     literals, renamed ``name``: numba prunes the branches that do not apply before it
-    inlines anything (so a specialised kernel compiles in seconds)."""
+    inlines anything (so a specialised kernel compiles in seconds). With ``slots`` (a
+    dict), its value reads at literal indices come from the tuples ``fpv, ipv`` (extra
+    last arguments, :class:`_Hoist`)."""
     from machdyn.elements.assembly import ENDPOINT_FUNCTIONS
     tree = ast.parse(textwrap.dedent(inspect.getsource(fn.py_func)))
     fdef = tree.body[0]
@@ -163,6 +251,33 @@ def _bound(fn, name, **consts) -> str:
     if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant):
         fdef.body = body[1:]  # the docstring stays with the original
     tree = _Bind(consts, {"endpoint_state": ENDPOINT_FUNCTIONS}).visit(tree)
+    if slots is not None:
+        tree = _Hoist(slots).visit(tree)
+        fdef.args.args += [ast.arg("fpv"), ast.arg("ipv")]
+    return ast.unparse(ast.fix_missing_locations(tree))
+
+
+_HELPERS = ("assemble_forces", "apply_friction", "start_friction")
+
+
+def _pass_hoisted(kernel_src, slots) -> str:
+    """The copied time loop with ``fpv, ipv`` filled on entry and passed to the three
+    structure helpers (:class:`_Hoist`)."""
+    tree = ast.parse(kernel_src)
+    fdef = tree.body[0]
+
+    class _Calls(ast.NodeTransformer):
+        def visit_Call(self, node):
+            self.generic_visit(node)
+            if isinstance(node.func, ast.Name) and node.func.id in _HELPERS:
+                node.args += [ast.Name("fpv", ast.Load()), ast.Name("ipv", ast.Load())]
+            return node
+
+    tree = _Calls().visit(tree)
+    body = fdef.body
+    i0 = 1 if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) \
+        else 0
+    fdef.body = body[:i0] + ast.parse(_hoisted_tuples(slots)).body + body[i0:]
     return ast.unparse(ast.fix_missing_locations(tree))
 
 
@@ -171,31 +286,46 @@ def kernel_source(key) -> str:
     from machdyn.elements import assembly
     generic = importlib.import_module("machdyn.integrators.fd_kernel")
     funcs, forces, caps, fric, start = [], [], [], [], []
+    counts = [el for el in key if el[0] == "n"]
+    key = [el for el in key if el[0] != "n"]
+    slots = {} if counts else None      # hoisting comes with the sized structure key
+    hv = "" if slots is None else ", fpv, ipv"
     for e, el in enumerate(key):
         if el[0] == "e":
             _, typ, a_kind, b_kind, k_kind, hertz, squeeze = el
-            funcs.append(_bound(assembly.element_force, f"element_force_{e}", e=e, typ=typ,
+            funcs.append(_bound(assembly.element_force, f"element_force_{e}", slots, e=e, typ=typ,
                                 a_kind=a_kind, b_kind=b_kind, k_kind=k_kind, hertz=hertz,
                                 squeeze=squeeze))
             forces.append(f"    pe, pd, pp, en = element_force_{e}({_ARRAYS},\n"
-                          f"        Q, R, F, state)\n"
+                          f"        Q, R, F, state{hv})\n"
                           f"    p_ext += pe\n    p_diss += pd\n    p_par += pp\n    energy += en")
         else:
             _, a_kind, n_kind, has_n, has_r, has_ref = el
-            funcs.append(_bound(assembly.friction_capacity, f"friction_capacity_{e}", e=e,
+            funcs.append(_bound(assembly.friction_capacity, f"friction_capacity_{e}", slots, e=e,
                                 a_kind=a_kind, n_kind=n_kind, has_n_table=has_n, has_ratio_table=has_r,
                                 has_ref=has_ref))
-            funcs.append(_bound(generic.friction_step, f"friction_step_{e}", e=e,
+            funcs.append(_bound(generic.friction_step, f"friction_step_{e}", slots, e=e,
                                 a_kind=a_kind))
-            funcs.append(_bound(generic.friction_start, f"friction_start_{e}", e=e,
+            funcs.append(_bound(generic.friction_start, f"friction_start_{e}", slots, e=e,
                                 a_kind=a_kind))
             caps.append(f"    friction_capacity_{e}(w, v, xin, vin, ea_idx, eb_idx, el_fp, el_ip,\n"
-                        f"        {_TABS}, F, capacity)")
+                        f"        {_TABS}, F, capacity{hv})")
             fric.append(f"    p_d = friction_step_{e}(k, dt, dt2, inv2dt, mass, w, wm1, v, "
-                        f"in_v, ea_idx,\n        eb_idx, Q, R, F, state, cap, p_d)")
-            start.append(f"    friction_start_{e}(v_init, in_v, ea_idx, eb_idx, Q, cap)")
+                        f"in_v, ea_idx,\n        eb_idx, Q, R, F, state, cap, p_d{hv})")
+            start.append(f"    friction_start_{e}(v_init, in_v, ea_idx, eb_idx, Q, cap{hv})")
     kernel = inspect.getsource(generic.fd_kernel.py_func)
+    if slots is not None:
+        kernel = _pass_hoisted(kernel, slots)
+    if counts:
+        from machdyn.integrators.fd_kernel import channel_count
+        c = counts[0]
+        sizes = {name: c[i] for name, i in _COUNTS.items()}
+        sizes["n_el"] = len(key)
+        sizes["n_ch"] = channel_count(sizes["n_dof"], sizes["n_cp"], sizes["n_el"],
+                                      sizes["n_in"])
+        kernel = _fold_counts(kernel, sizes)    # its entry guard comes first
     desc = "\n".join(f"#   element {e}: {el}" for e, el in enumerate(key)) or "#   (no elements)"
+    desc += "".join(f"\n#   sizes (n_dof, n_in, n_cp, n_ext, n_imp): {c[1:]}" for c in counts)
     nl = "\n"
     elements = "\n\n\n".join(funcs)
     return f'''"""machdyn FD kernel specialised to one model structure (generated, do not edit).
@@ -226,7 +356,7 @@ def assemble_forces(w, v, xin, vin, fext,
                     el_type, ea_kind, ea_idx, eb_kind, eb_idx, el_fp, el_ip,
                     cp_master, cp_table, cp_c0,
                     tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode,
-                    Q, R, F, state, capacity):
+                    Q, R, F, state, capacity{hv}):
     clear_forces(Q, R, F, state, capacity)
     p_ext = 0.0
     p_diss = 0.0
@@ -239,13 +369,13 @@ def assemble_forces(w, v, xin, vin, fext,
 
 @njit(cache=True, _nrt=False, inline="always")
 def apply_friction(k, dt, dt2, inv2dt, mass, w, wm1, v, in_v, el_type, ea_kind, ea_idx,
-                   eb_idx, Q, R, F, state, cap, p_d):
+                   eb_idx, Q, R, F, state, cap, p_d{hv}):
 {nl.join(fric) or "    pass"}
     return p_d
 
 
 @njit(cache=True, _nrt=False, inline="always")
-def start_friction(v_init, in_v, el_type, ea_kind, ea_idx, eb_idx, Q, cap):
+def start_friction(v_init, in_v, el_type, ea_kind, ea_idx, eb_idx, Q, cap{hv}):
 {nl.join(start) or "    pass"}
 
 
