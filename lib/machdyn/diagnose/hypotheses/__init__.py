@@ -4,12 +4,15 @@ The contract is :class:`~machdyn.diagnose.hypotheses.base.Hypothesis` (``base.py
 families: :mod:`.friction` (``coulomb_friction``), :mod:`.contact` (``backlash``,
 ``hertz_contact``, ``squeeze_film``), :mod:`.stiffness` (``stiffness_change``,
 ``damping_change``, ``position_dependent_stiffness``), :mod:`.mode`
-(``unmodelled_mode``), :mod:`.inputs` (``speed_fluctuation``, ``profile_error``).
+(``unmodelled_mode``), :mod:`.inputs` (``speed_fluctuation``, ``profile_error``), :mod:`.gear`
+(``mesh_stiffness_variation``, ``tooth_damage``, ``misalignment``, ``eccentricity``: models
+with a gear mesh, found by structure).
 :data:`HYPOTHESES` maps every effect name of the vocabulary to an instance.
 """
 from .base import EFFECTS, CycleSimulation, Hypothesis, Param, Place
 from .contact import Backlash, HertzContact, SqueezeFilm
 from .friction import CoulombFriction
+from .gear import Eccentricity, MeshStiffnessVariation, Misalignment, ToothDamage
 from .inputs import ProfileError, SpeedFluctuation, with_input_law
 from .mode import UnmodelledMode
 from .stiffness import DampingChange, PositionDependentStiffness, StiffnessChange
@@ -20,7 +23,8 @@ __all__ = ["EFFECTS", "HYPOTHESES", "Hypothesis", "Param", "Place", "CycleSimula
 HYPOTHESES = {h.effect: h for h in (Backlash(), CoulombFriction(), HertzContact(), SqueezeFilm(),
                                     PositionDependentStiffness(), UnmodelledMode(),
                                     SpeedFluctuation(), ProfileError(), StiffnessChange(),
-                                    DampingChange())}
+                                    DampingChange(), MeshStiffnessVariation(), ToothDamage(),
+                                    Misalignment(), Eccentricity())}
 assert tuple(HYPOTHESES) == EFFECTS
 
 

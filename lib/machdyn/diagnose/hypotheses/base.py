@@ -27,10 +27,11 @@ __all__ = ["EFFECTS", "Param", "Place", "Hypothesis", "CycleSimulation", "band_l
            "element_force_envelope", "force_envelope_signature",
            "scale_stiffness", "stiffness_range", "near", "dof_mass", "coordinate_history"]
 
-#: The issue's vocabulary (gear effects come with the gear model).
+#: The issue's vocabulary (issue 5; the gear effects of issue 12 last).
 EFFECTS = ("backlash", "coulomb_friction", "hertz_contact", "squeeze_film",
            "position_dependent_stiffness", "unmodelled_mode", "speed_fluctuation",
-           "profile_error", "stiffness_change", "damping_change")
+           "profile_error", "stiffness_change", "damping_change",
+           "mesh_stiffness_variation", "tooth_damage", "misalignment", "eccentricity")
 
 
 @dataclass(frozen=True)
@@ -81,6 +82,9 @@ class Place:
         Coordinate a position-dependent parameter is tabulated over.
     orders : tuple of int
         Cycle orders a parametrisation uses (``profile_error``).
+    window_deg : tuple or None
+        Angle window of ``coordinate`` a localised effect acts in, deg (``tooth_damage``:
+        the damaged tooth's engagement over the pinion angle).
     """
 
     element: str | None = None
@@ -88,6 +92,7 @@ class Place:
     band_hz: tuple | None = None
     coordinate: str | None = None
     orders: tuple = ()
+    window_deg: tuple | None = None
 
     @property
     def label(self) -> str:
@@ -96,6 +101,8 @@ class Place:
         s = "+".join(p for p in parts if p)
         if self.coordinate:
             s += f" over {self.coordinate}"
+        if self.window_deg is not None:
+            s += f" {self.window_deg[0]:.0f}-{self.window_deg[1]:.0f} deg"
         if self.band_hz is not None:
             s += f" @{0.5 * (self.band_hz[0] + self.band_hz[1]):.0f} Hz"
         return s
@@ -109,6 +116,8 @@ class Place:
             d["coordinate"] = self.coordinate
         if self.orders:
             d["orders"] = [int(k) for k in self.orders]
+        if self.window_deg is not None:
+            d["windows_deg"] = [[float(self.window_deg[0]), float(self.window_deg[1])]]
         return d
 
 
