@@ -1,0 +1,50 @@
+# Concealed gear-effect suite of the diagnosis (issue 12, "Diagnosis on a gear"). REGISTERED
+# BEFORE TUNING: cases, truths, seeds, SNR and the pass rule are fixed here, committed on their
+# own before any result was looked at (`git log -- params/suites/diagnose_adams_gear.yaml`).
+# Changing a case after its first score is a new version (bump `version`), never an edit.
+#
+# Everything is SYNTHETIC: the truth is the adams-gear diagnosis model
+# (params/models/adams_gear_pair_diagnosis.yaml: the paper model's gear pair at a constant
+# 1500 rpm) with one fault as a model edit of machdyn.studies.adams_gear._faults (tooth damage,
+# misalignment, eccentricity: the faults notebook's edits) or of the element library's mesh
+# table (a deeper single/double alternation); the recording is the output bearing's Z housing
+# velocity (z2, m/s) at fs_hz after settle_cycles pinion revolutions, plus white Gaussian
+# noise (seeded). Concealment: the noise sigma is the effect's RMS (truth minus base, per
+# sample) divided by snr_per_cycle (< 1: below single-mesh-cycle noise); the time-synchronous
+# average over the pinion revolution (the diagnosis cycle) of the 20 training cycles lifts it
+# by sqrt(20).
+# The diagnosis runs with the BASE model (the diagnosis model, no fault) and the FULL
+# vocabulary (never narrowed to the answer).
+#
+# Pass rule (as the paper-1 concealed suite, machdyn.diagnose._suite): verdict
+# missing_physics, the first effect named is `expect`, at `place` (element / coordinate; for
+# tooth_damage the named window must start at the damaged tooth's engagement,
+# tooth x 360 / 23 deg of theta1), and the held-out NRMSE at most half the base model's.
+# Null recordings (base model = truth, noise only): a false alarm is any verdict other than
+# no_significant_mismatch; the count must be consistent with alpha (one-sided 95 %).
+version: 1
+registered: "2026-12-17, before the first diagnosis of any case (branch gear5)"
+model: params/models/adams_gear_pair_diagnosis.yaml
+channel: {dof: z2, quantity: velocity}
+cycle_frequency_hz: 25.0      # one pinion revolution (1500 rpm), 23 mesh cycles
+fs_hz: 10000.0
+cycles: 40                    # recorded revolutions (even: training, odd: held out)
+settle_cycles: 3              # the diagnosis model repeats after 1 revolution
+snr_per_cycle: 0.6
+false_alarm_rate: 0.01
+cases:
+  - {id: mesh_variation_deeper, seed: 1201, truth: {kind: mesh_double_to_single, ratio: 2.2},
+     expect: mesh_stiffness_variation, place: {element: drive_flank, coordinate: theta1},
+     story: "double-pair stiffness 2.2 x the single-pair one instead of ISO 6336's 1.75 (mean kept): a deeper alternation"}
+  - {id: tooth_damage_t7, seed: 1202, truth: {kind: tooth_damage, tooth: 7, stiffness_loss: 0.3},
+     expect: tooth_damage, place: {element: drive_flank, coordinate: theta1, tooth: 7},
+     story: "pinion tooth 7 lost 30 % of its pair stiffness (a root crack)"}
+  - {id: misalignment_20pct, seed: 1203, truth: {kind: misalignment, depth: 0.2},
+     expect: misalignment, place: {element: drive_flank, coordinate: theta1},
+     story: "a wobbling pinion: 20 % of the mesh stiffness lost at the worst angle, once per revolution"}
+  - {id: eccentricity_5um, seed: 1204, truth: {kind: eccentricity, eccentricity_m: 5.0e-6, phase_rad: 0.7},
+     expect: eccentricity, place: {coordinate: theta1},
+     story: "pinion eccentricity 5 um at 0.7 rad"}
+nulls:
+  seeds: [1301, 1302, 1303, 1304, 1305, 1306, 1307, 1308, 1309, 1310]
+  noise_rms_relative_to_cycle_rms: 0.01
