@@ -1,0 +1,229 @@
+"""adams-gear: the concealed gear-effect suite of the diagnosis (issue 12).
+
+Orchestration only. The cases, seeds, SNR and pass rule are registered in
+``params/suites/diagnose_adams_gear.yaml`` (:data:`GEAR_SUITE_FILE`); the truths are the
+fault edits of :mod:`._faults` (the faults notebook's) or an element-library mesh table, made
+apart from the hypotheses of :mod:`machdyn.diagnose.hypotheses.gear`; the diagnosis runs
+:func:`machdyn.diagnose.diagnose` with the **full vocabulary** on the base model. Scoring
+reuses :class:`machdyn.diagnose._suite.CaseScore` / ``NullScore`` / ``SuiteTable`` (the
+paper-1 suite's rule). Everything is SYNTHETIC.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from machdyn.errors import MachdynInputError
+
+__all__ = ["GEAR_SUITE_FILE", "load_gear_suite", "gear_truth", "build_gear_case",
+           "gear_null_recording", "run_gear_case", "run_gear_nulls", "run_gear_suite"]
+
+GEAR_SUITE_FILE = "params/suites/diagnose_adams_gear.yaml"
+_KINDS = ("mesh_double_to_single", "tooth_damage", "misalignment", "eccentricity")
+
+
+def load_gear_suite(path=GEAR_SUITE_FILE) -> dict:
+    """The registered suite (YAML) with its model loaded under ``"base"``."""
+    import yaml
+
+    from machdyn.models import load_model
+    from machdyn.paths import resolve
+    p = resolve(path)
+    with open(p) as fh:
+        doc = yaml.safe_load(fh)
+    for key in ("model", "channel", "cycle_frequency_hz", "fs_hz", "cycles", "settle_cycles",
+                "snr_per_cycle", "cases", "nulls"):
+        if key not in doc:
+            raise MachdynInputError(f"suite has no '{key}'", file=str(p), field=key,
+                                    fix="see the header of params/suites/diagnose_adams_gear.yaml")
+    for c in doc["cases"]:
+        if c.get("truth", {}).get("kind") not in _KINDS:
+            raise MachdynInputError(f"case {c.get('id')}: unknown truth kind", file=str(p),
+                                    field=f"cases.{c.get('id')}.truth.kind",
+                                    fix=f"use one of {', '.join(_KINDS)}")
+    doc["base"] = load_model(resolve(doc["model"]))
+    doc["path"] = str(p)
+    return doc
+
+
+def gear_truth(base, spec: dict):
+    """The machine of a case: ``base`` with the fault ``spec`` (the suite's ``truth``)."""
+    from machdyn.elements.gear_mesh import mesh_stiffness_cycle_table
+    from machdyn.models.model import PositionTable
+
+    from ._faults import mesh_contact_elements, with_eccentricity, with_misalignment, with_tooth_damage
+    from ._pair_model import pair_values
+    kind = spec["kind"]
+    if kind == "tooth_damage":
+        return with_tooth_damage(base, float(spec["stiffness_loss"]), tooth=int(spec["tooth"]))
+    if kind == "misalignment":
+        return with_misalignment(base, float(spec["depth"]))
+    if kind == "eccentricity":
+        return with_eccentricity(base, float(spec["eccentricity_m"]),
+                                 phase_rad=float(spec.get("phase_rad", 0.0)))
+    # mesh_double_to_single: the ISO 6336 alternation with another double/single ratio,
+    # the element's mean stiffness kept
+    eps = pair_values()["eps_alpha"]
+    tab = mesh_stiffness_cycle_table(teeth=23, contact_ratio=eps, single_stiffness_n_per_m=1.0,
+                                     double_stiffness_n_per_m=float(spec["ratio"]))
+    x, y = (np.asarray(v, float) for v in tab.as_table()[:2])
+    m = base
+    for eid in mesh_contact_elements(base):
+        k = base.element(eid).params["stiffness"]
+        level = np.trapezoid(k.y, k.x) / (k.x[-1] - k.x[0])
+        m = m.with_params(eid, stiffness=PositionTable(x, level * y / tab.mean(), k.over, True))
+    return m
+
+
+def _record(suite, model, noise_sigma, seed):
+    from machdyn.diagnose import simulated_recording
+    ch = suite["channel"]
+    return simulated_recording(model, channel_dof=ch["dof"], quantity=ch["quantity"],
+                               n_cycles=int(suite["cycles"]),
+                               cycle_frequency_hz=float(suite["cycle_frequency_hz"]),
+                               fs_hz=float(suite["fs_hz"]), noise_sigma=float(noise_sigma),
+                               seed=int(seed), settle_cycles=int(suite["settle_cycles"]),
+                               source="machdyn adams-gear diagnosis suite")
+
+
+def _signal(rec):
+    return np.asarray(rec.channels["signal"].data, float)
+
+
+def build_gear_case(suite: dict, case: dict):
+    """(base model, SYNTHETIC recording, info) of a registered case; ``info`` holds
+    ``effect_rms`` (m/s), ``noise_sigma``, ``single_cycle_snr``, ``cycle_rms``."""
+    base = suite["base"]
+    truth = gear_truth(base, case["truth"])
+    clean_t, clean_b = _signal(_record(suite, truth, 0.0, 0)), _signal(_record(suite, base, 0.0, 0))
+    eff = float(np.sqrt(np.mean((clean_t - clean_b) ** 2)))
+    if eff <= 0:
+        raise MachdynInputError(f"case {case['id']}: the truth equals the base model",
+                                file=suite.get("path"), field=f"cases.{case['id']}.truth",
+                                fix="edit the truth")
+    sigma = eff / float(case.get("snr_per_cycle", suite["snr_per_cycle"]))
+    rec = _record(suite, truth, sigma, case["seed"])
+    info = {"effect_rms": eff, "noise_sigma": sigma, "single_cycle_snr": eff / sigma,
+            "cycle_rms": float(np.std(clean_b)), "interference_amplitude": 0.0,
+            "interference_hz": 0.0, "truth_params": dict(case["truth"])}
+    return base, rec, info
+
+
+def _place_text(place: dict) -> str:
+    s = place.get("element") or place.get("coordinate", "")
+    if place.get("element") and place.get("coordinate"):
+        s += f" over {place['coordinate']}"
+    if "tooth" in place:
+        s += f" tooth {place['tooth']}"
+    return s
+
+
+def _gear_place_ok(fit, place: dict, teeth: int = 23) -> bool:
+    w = fit.where
+    if "element" in place and w.element != place["element"]:
+        return False
+    if "coordinate" in place and w.coordinate != place["coordinate"]:
+        return False
+    if "tooth" in place:
+        if w.window_deg is None:
+            return False
+        return int(round(w.window_deg[0] * teeth / 360.0)) % teeth == int(place["tooth"])
+    return True
+
+
+def run_gear_case(suite: dict, case: dict, *, jobs: int = 1, seed: int = 0, **diagnose_kwargs):
+    """Diagnose one registered case with the full vocabulary; a
+    :class:`machdyn.diagnose._suite.CaseScore`."""
+    from machdyn.diagnose import diagnose
+    from machdyn.diagnose._suite import CaseScore
+    t0 = time.perf_counter()
+    base, rec, info = build_gear_case(suite, case)
+    place = dict(case.get("place", {}))
+    args = (case["id"], case["expect"], _place_text(place), "snr", info["single_cycle_snr"])
+    try:
+        res = diagnose(base, rec, jobs=jobs, seed=seed, progress=False, figures=False,
+                       false_alarm_rate=float(suite.get("false_alarm_rate", 0.01)),
+                       **diagnose_kwargs)
+    except Exception as exc:  # noqa: BLE001 - an honest failed row
+        return CaseScore(*args, "failed", None, None, False, False, float("nan"), float("nan"),
+                         float("nan"), False, time.perf_counter() - t0,
+                         error=f"{type(exc).__name__}: {exc}", info=info)
+    best = res.best
+    ranked = res.steps[0].decision.ranked if res.steps else []
+    runner = next((f for f in ranked if best is None or f.label != best.label), None)
+    seq = [f"{s['effect']}@{s['where']['label']}" for s in (res.report.get("sequence") or [])]
+    info["nrmse_before"] = float(res.alignment.nrmse)
+    if best is None:
+        top = ranked[0] if ranked else None
+        return CaseScore(*args, res.verdict, None if top is None else f"({top.effect})",
+                         None if top is None else top.where.label, False, False,
+                         float("nan") if top is None else top.heldout_nrmse_before,
+                         float("nan") if top is None else top.heldout_nrmse_after,
+                         float("nan"), False, time.perf_counter() - t0,
+                         runner_up=None if runner is None else runner.label, info=info)
+    before, after = float(best.heldout_nrmse_before), float(best.heldout_nrmse_after)
+    imp = 1.0 - after / before
+    params = {k: (v["value"], v["std"], v["unit"]) for k, v in best.params.items()}
+    ok = best.effect == case["expect"]
+    return CaseScore(*args, res.verdict, best.effect, best.where.label, ok,
+                     ok and _gear_place_ok(best, place), before, after, imp, imp >= 0.5,
+                     time.perf_counter() - t0, params, None if runner is None else runner.label,
+                     seq, info=info)
+
+
+def gear_null_recording(suite: dict, seed: int):
+    """A SYNTHETIC null recording: the base model + white noise of
+    ``noise_rms_relative_to_cycle_rms`` x the channel's cycle RMS."""
+    base = suite["base"]
+    rms = float(np.std(_signal(_record(suite, base, 0.0, 0))))
+    return _record(suite, base, float(suite["nulls"]["noise_rms_relative_to_cycle_rms"]) * rms, seed)
+
+
+def run_gear_nulls(suite: dict, seeds=None, *, jobs: int = 1, confidence: float = 0.95,
+                   **diagnose_kwargs):
+    """Diagnose the null recordings; a :class:`machdyn.diagnose._suite.NullScore`."""
+    from machdyn.diagnose import diagnose
+    from machdyn.diagnose._calibration import clopper_pearson, max_consistent_false_alarms
+    from machdyn.diagnose._suite import NullScore
+    t0 = time.perf_counter()
+    seeds = [int(s) for s in (suite["nulls"]["seeds"] if seeds is None else seeds)]
+    alpha = float(suite.get("false_alarm_rate", 0.01))
+    located = named = 0
+    verdicts = []
+    for s in seeds:
+        res = diagnose(suite["base"], gear_null_recording(suite, s), jobs=jobs, seed=s,
+                       false_alarm_rate=alpha, progress=False, figures=False, **diagnose_kwargs)
+        located += int(res.mismatch.significant)
+        named += int(res.verdict in ("missing_physics", "ambiguous"))
+        verdicts.append(res.verdict)
+    n = len(seeds)
+    return NullScore(n, alpha, located, named, clopper_pearson(named, n, confidence),
+                     max_consistent_false_alarms(n, alpha, confidence),
+                     time.perf_counter() - t0, verdicts)
+
+
+def run_gear_suite(suite: dict | None = None, *, case_ids=None, null_seeds=None, jobs: int = 1,
+                   log=None, **diagnose_kwargs):
+    """Run registered cases (default all) and nulls; a :class:`machdyn.diagnose._suite.SuiteTable`."""
+    from machdyn.diagnose._suite import SuiteTable
+    suite = load_gear_suite() if suite is None else suite
+    t0 = time.perf_counter()
+    scores = []
+    for c in suite["cases"]:
+        if case_ids is not None and c["id"] not in case_ids:
+            continue
+        sc = run_gear_case(suite, c, jobs=jobs, **diagnose_kwargs)
+        scores.append(sc)
+        if log:
+            log(f"{sc.name}: {'PASS' if sc.passed else 'FAIL'} {sc.verdict} {sc.named_effect}@"
+                f"{sc.named_place} held-out NRMSE {sc.heldout_nrmse_before:.3f} -> "
+                f"{sc.heldout_nrmse_after:.3f} ({sc.runtime_s:.0f} s)"
+                f"{' ' + sc.error if sc.error else ''}")
+    nulls = run_gear_nulls(suite, null_seeds, jobs=jobs, **diagnose_kwargs) \
+        if null_seeds is None or len(null_seeds) else None
+    if log and nulls is not None:
+        log(f"nulls: {nulls.named}/{nulls.n} named, {nulls.located}/{nulls.n} located "
+            f"({nulls.runtime_s:.0f} s)")
+    return SuiteTable(scores, nulls, float(suite.get("false_alarm_rate", 0.01)),
+                      time.perf_counter() - t0)
