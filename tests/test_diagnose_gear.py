@@ -147,3 +147,22 @@ def test_place_window_in_report_form():
     w = Place(element="drive_flank", dofs=("delta",), coordinate="theta1", window_deg=(109.6, 135.3))
     d = w.to_dict()
     assert d["windows_deg"] == [[109.6, 135.3]] and "110-135 deg" in d["label"]
+
+
+def test_warm_start_unwinds_the_spinning_wheel(model):
+    """A warm start restamps the settled state whole cycles back; the wheel angle theta2 (a
+    spinning dof) must go back by its advance, else the line of action jumps by rb1 2 pi and
+    the run diverges. The warm-started cycle equals the cold one (same step, settled)."""
+    from machdyn.diagnose._fit import CyclePredictor, Target
+    from machdyn.diagnose._unwind import unwind_spinning_dofs
+    from machdyn.models.simulate import SimulationState
+    pred = CyclePredictor(Target("z2", "z2", "velocity", "m/s"), 25.0, 512, 160, 1, 0.0)
+    pred, cold = pred.with_warm_state(model)
+    warm, _ = pred.run_warm(model, max_cycles=2)
+    rms = np.sqrt(np.mean(cold.channel ** 2))
+    assert np.sqrt(np.mean((warm.channel - cold.channel) ** 2)) < 1e-6 * rms
+    # the helper: only the rotational dof that turned more than a quarter turn moves back
+    a = SimulationState(0.0, ("z2", "theta2"), np.array([1e-6, 0.0]), np.zeros(2))
+    b = SimulationState(0.04, ("z2", "theta2"), np.array([2e-6, 2.5]), np.zeros(2))
+    u = unwind_spinning_dofs(b, a, model, 2)
+    np.testing.assert_allclose(u.positions, [2e-6, 2.5 - 5.0])

@@ -62,6 +62,7 @@ from machdyn.units import dimension_of
 
 from ._align import _resample_cycle, _shift_cycles, refine_offset
 from ._metrics import effective_sample_size, nrmse
+from ._unwind import unwind_spinning_dofs
 from .hypotheses import HYPOTHESES
 from .hypotheses.base import CycleSimulation, band_limit
 
@@ -289,8 +290,14 @@ class CyclePredictor:
         res = simulate(model, (first + n_cycles) * period + pad, dt_s=dt_s,
                        output_rate_hz=self.output_rate_hz, stability=stability,
                        initial_state=None if state is None else state.at_time(self.anchor_s),
-                       state_times_s=[t_state])
-        end = res.info["states"][0].at_time(self.anchor_s)
+                       state_times_s=[t_state] if first + n_cycles < 2 or (first and n_cycles == 1)
+                       else [t_state - period, t_state])
+        # restamped (first + n_cycles - 1) cycles back: spinning dofs unwound (._unwind)
+        sts = res.info["states"]
+        before = sts[0] if len(sts) == 2 else (state.at_time(t_state - period).for_model(model)
+                                                if state is not None else sts[-1])
+        end = unwind_spinning_dofs(sts[-1], before, model,
+                                   first + n_cycles - 1).at_time(self.anchor_s)
         return res, range(first, first + n_cycles), end
 
     def run_warm(self, model, state=None, *, dt_s=None, stability=None, noise_floor=None,
@@ -1086,7 +1093,7 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
 
 def simulated_recording(model, *, channel_dof, quantity="acceleration", n_cycles,
                         cycle_frequency_hz, fs_hz=10000.0, noise_sigma=0.0, seed=0,
-                        settle_cycles=None,
+                        settle_cycles=None, simulation_rate_hz=None,
                         source="machdyn.diagnose.simulated_recording") -> "Recording":
     """A **synthetic** recording of a model in stationary operation: one channel + white
     Gaussian noise (seeded).
@@ -1117,6 +1124,11 @@ def simulated_recording(model, *, channel_dof, quantity="acceleration", n_cycles
         (at most 60 cycles). Paper 1's model with g2 = 60 um needs 12 (its change is 4.3 %
         after the first cycle, 0.47 % after 10); without the guide friction it never
         settles below 2e-4 (a period-3 motion of 0.02-0.04 %), hence 1e-3, not less.
+    simulation_rate_hz : float, optional
+        Output rate of the simulation before the spline onto ``fs_hz`` (default ``fs_hz``).
+        The automatic time step follows the output rate; give the diagnosis predictor's
+        (``2048 x cycle_frequency_hz``) so that recording and prediction share a step — a
+        stiff contact (the adams-gear mesh) otherwise differs by ~1 % between steps.
 
     Returns
     -------
@@ -1129,7 +1141,7 @@ def simulated_recording(model, *, channel_dof, quantity="acceleration", n_cycles
         settle_cycles = _settle_count(model, channel_dof, what, cycle_frequency_hz)
     t_settle = int(settle_cycles) / cycle_frequency_hz
     res = simulate(model, t_settle + n_cycles / cycle_frequency_hz + 4.0 / fs_hz,
-                   output_rate_hz=fs_hz)
+                   output_rate_hz=float(simulation_rate_hz or fs_hz))
     # output samples sit at block centres; a cubic spline puts them on t_settle + k / fs
     # (whole settle cycles: cycle angle 0 at the recording's t = 0) with negligible loss in
     # the band below 0.4 fs
