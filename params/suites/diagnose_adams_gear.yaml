@@ -22,12 +22,19 @@
 # tooth x 360 / 23 deg of theta1), and the held-out NRMSE at most half the base model's.
 # Null recordings (base model = truth, noise only): a false alarm is any verdict other than
 # no_significant_mismatch; the count must be consistent with alpha (one-sided 95 %).
-version: 1
-registered: "2026-12-17, before the first diagnosis of any case (branch gear5)"
+# History: v1 (commit f5d1270) was run once on 2 cases + the tooth case: every candidate fit
+# failed (a warm-start bug of the diagnoser on spinning dofs, fixed in machdyn.diagnose._unwind),
+# and the recordings were simulated at fs_hz, a different automatic time step from the
+# predictor's, which differs by ~1 % of the channel on the stiff mesh (above the eccentricity
+# effect). v2 simulates the recording at the predictor's output rate (simulation_rate_hz) and is
+# registered before its first score; cases, truths, seeds, SNR and the pass rule are v1's.
+version: 2
+registered: "2026-12-17 (v1: before the first diagnosis of any case; v2: after the v1 failures above, before its first score)"
 model: params/models/adams_gear_pair_diagnosis.yaml
 channel: {dof: z2, quantity: velocity}
 cycle_frequency_hz: 25.0      # one pinion revolution (1500 rpm), 23 mesh cycles
 fs_hz: 10000.0
+simulation_rate_hz: 51200.0   # 2048 samples per revolution: the diagnosis predictor's output rate
 cycles: 40                    # recorded revolutions (even: training, odd: held out)
 settle_cycles: 3              # the diagnosis model repeats after 1 revolution
 snr_per_cycle: 0.6

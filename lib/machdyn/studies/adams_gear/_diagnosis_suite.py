@@ -32,7 +32,8 @@ def load_gear_suite(path=GEAR_SUITE_FILE) -> dict:
     p = resolve(path)
     with open(p) as fh:
         doc = yaml.safe_load(fh)
-    for key in ("model", "channel", "cycle_frequency_hz", "fs_hz", "cycles", "settle_cycles",
+    for key in ("model", "channel", "cycle_frequency_hz", "fs_hz", "simulation_rate_hz", "cycles",
+                "settle_cycles",
                 "snr_per_cycle", "cases", "nulls"):
         if key not in doc:
             raise MachdynInputError(f"suite has no '{key}'", file=str(p), field=key,
@@ -84,6 +85,7 @@ def _record(suite, model, noise_sigma, seed):
                                cycle_frequency_hz=float(suite["cycle_frequency_hz"]),
                                fs_hz=float(suite["fs_hz"]), noise_sigma=float(noise_sigma),
                                seed=int(seed), settle_cycles=int(suite["settle_cycles"]),
+                               simulation_rate_hz=float(suite["simulation_rate_hz"]),
                                source="machdyn adams-gear diagnosis suite")
 
 
