@@ -291,6 +291,7 @@ class CyclePredictor:
                        output_rate_hz=self.output_rate_hz, stability=stability,
                        initial_state=None if state is None else state.at_time(self.anchor_s),
                        state_times_s=[t_state] if first + n_cycles < 2 or (first and n_cycles == 1)
+                       or not any(d.kind == "rotational" for d in model.dofs)
                        else [t_state - period, t_state])
         # restamped (first + n_cycles - 1) cycles back: spinning dofs unwound (._unwind)
         sts = res.info["states"]
