@@ -16,7 +16,8 @@ import numpy as np
 
 from machdyn.errors import MachdynInputError
 
-__all__ = ["GEAR_SUITE_FILE", "load_gear_suite", "gear_truth", "build_gear_case",
+__all__ = ["GEAR_SUITE_FILE", "GEAR_EFFECTS", "load_gear_suite", "gear_truth", "build_gear_case",
+           "gear_confusion", "gear_suite_rows",
            "gear_null_recording", "run_gear_case", "run_gear_nulls", "run_gear_suite"]
 
 GEAR_SUITE_FILE = "params/suites/diagnose_adams_gear.yaml"
@@ -229,3 +230,57 @@ def run_gear_suite(suite: dict | None = None, *, case_ids=None, null_seeds=None,
             f"({nulls.runtime_s:.0f} s)")
     return SuiteTable(scores, nulls, float(suite.get("false_alarm_rate", 0.01)),
                       time.perf_counter() - t0)
+
+
+GEAR_EFFECTS = ("mesh_stiffness_variation", "tooth_damage", "misalignment", "eccentricity")
+
+
+def gear_confusion(table):
+    """Confusion counts of a gear :class:`SuiteTable`: rows the expected effect (``null`` for
+    the null recordings), columns the named effect (``none`` when nothing was named, ``other``
+    for an effect outside the gear family); a ``pandas.DataFrame`` of ints."""
+    import pandas as pd
+    cols = list(GEAR_EFFECTS) + ["other", "none"]
+    rows = list(GEAR_EFFECTS) + ["null"]
+    m = pd.DataFrame(0, index=rows, columns=cols)
+    for c in table.cases:
+        named = c.named_effect if c.verdict == "missing_physics" else None
+        col = "none" if named is None else (named if named in GEAR_EFFECTS else "other")
+        m.loc[c.expected, col] += 1
+    if table.nulls is not None:
+        for v in table.nulls.verdicts:
+            m.loc["null", "none" if v in ("no_significant_mismatch", "unexplained_mismatch")
+                  else "other"] += 1
+    return m
+
+
+def gear_suite_rows(table, *, fast: bool, figure: str | None = None) -> list:
+    """Report rows (paper ``adams-gear``, item "Diagnosis on a gear") of a gear suite run:
+    ``in_sample`` (the hypotheses were written with these faults in view and the suite's
+    recording method was changed once after a look, v1 -> v2); the pass rule is the
+    registered one (``criterion_fixed = before_result``)."""
+    from machdyn.report import make_row
+    tag = " (fast)" if fast else ""
+    rows = []
+    for c in table.cases:
+        rows.append(make_row(
+            paper="adams-gear", item="Diagnosis on a gear",
+            quantity=f"held-out NRMSE improvement, concealed {c.expected} ({c.name}){tag}",
+            reproduced_value=None if not np.isfinite(c.improvement) else float(c.improvement),
+            unit="1", verdict="reproduced" if c.passed else "not_reproduced",
+            evidence="in_sample", criterion_fixed="before_result",
+            reason=(f"IN SAMPLE, SYNTHETIC; named {c.named_effect} @ {c.named_place}, verdict "
+                    f"{c.verdict}, single-cycle SNR {c.single_cycle_snr:.2f}; pass = right effect "
+                    f"and place and >= 50 % held-out improvement (params/suites/diagnose_adams_gear.yaml)"
+                    + (f"; {c.error}" if c.error else "")), figure=figure))
+    if table.nulls is not None:
+        nl = table.nulls
+        rows.append(make_row(
+            paper="adams-gear", item="Diagnosis on a gear",
+            quantity=f"false alarms (effect named) on {nl.n} null recordings, alpha {nl.alpha:g}{tag}",
+            reproduced_value=float(nl.named), unit="1",
+            verdict="reproduced" if nl.passed else "not_reproduced",
+            evidence="in_sample", criterion_fixed="before_result",
+            reason=(f"IN SAMPLE, SYNTHETIC; {nl.named}/{nl.n} named, {nl.located}/{nl.n} located; "
+                    f"consistent with alpha up to {nl.max_consistent}"), figure=figure))
+    return rows
