@@ -24,17 +24,21 @@
 # no_significant_mismatch; the count must be consistent with alpha (one-sided 95 %).
 # History: v1 (commit f5d1270) was run once on 2 cases + the tooth case: every candidate fit
 # failed (a warm-start bug of the diagnoser on spinning dofs, fixed in machdyn.diagnose._unwind),
-# and the recordings were simulated at fs_hz, a different automatic time step from the
-# predictor's, which differs by ~1 % of the channel on the stiff mesh (above the eccentricity
-# effect). v2 simulates the recording at the predictor's output rate (simulation_rate_hz) and is
-# registered before its first score; cases, truths, seeds, SNR and the pass rule are v1's.
+# and its 10 kHz recordings disagree with the diagnosis predictor's 51.2 kHz simulation by ~1 %
+# of the channel in the compared band (the mesh model has strong content above 5 kHz: the output
+# FIR and the band edge). A first v2 (c388d81, simulated at 51.2 kHz and splined to 10 kHz)
+# aliased that content (null NRMSE 0.22) and was stopped before any case finished. v2 as
+# committed here records at fs_hz = 51.2 kHz (2048 samples per revolution, the rate of a
+# common DAQ) and compares the band below band_hz = 5 kHz (GMF harmonics 1-8), far inside both
+# anti-alias filters; cases, truths, seeds, SNR and the pass rule are v1's.
 version: 2
 registered: "2026-12-17 (v1: before the first diagnosis of any case; v2: after the v1 failures above, before its first score)"
 model: params/models/adams_gear_pair_diagnosis.yaml
 channel: {dof: z2, quantity: velocity}
 cycle_frequency_hz: 25.0      # one pinion revolution (1500 rpm), 23 mesh cycles
-fs_hz: 10000.0
-simulation_rate_hz: 51200.0   # 2048 samples per revolution: the diagnosis predictor's output rate
+fs_hz: 51200.0                # 2048 samples per pinion revolution
+simulation_rate_hz: 51200.0   # the simulation's output rate (its anti-alias FIR) = fs_hz
+band_hz: 5000.0               # compared band (diagnose band_hz): GMF harmonics 1-8
 cycles: 40                    # recorded revolutions (even: training, odd: held out)
 settle_cycles: 3              # the diagnosis model repeats after 1 revolution
 snr_per_cycle: 0.6

@@ -147,7 +147,7 @@ def run_gear_case(suite: dict, case: dict, *, jobs: int = 1, seed: int = 0, **di
     try:
         res = diagnose(base, rec, jobs=jobs, seed=seed, progress=False, figures=False,
                        false_alarm_rate=float(suite.get("false_alarm_rate", 0.01)),
-                       **diagnose_kwargs)
+                       band_hz=suite.get("band_hz"), **diagnose_kwargs)
     except Exception as exc:  # noqa: BLE001 - an honest failed row
         return CaseScore(*args, "failed", None, None, False, False, float("nan"), float("nan"),
                          float("nan"), False, time.perf_counter() - t0,
@@ -196,7 +196,8 @@ def run_gear_nulls(suite: dict, seeds=None, *, jobs: int = 1, confidence: float 
     verdicts = []
     for s in seeds:
         res = diagnose(suite["base"], gear_null_recording(suite, s), jobs=jobs, seed=s,
-                       false_alarm_rate=alpha, progress=False, figures=False, **diagnose_kwargs)
+                       false_alarm_rate=alpha, progress=False, figures=False,
+                       band_hz=suite.get("band_hz"), **diagnose_kwargs)
         located += int(res.mismatch.significant)
         named += int(res.verdict in ("missing_physics", "ambiguous"))
         verdicts.append(res.verdict)
