@@ -94,6 +94,19 @@ def _signal(rec):
     return np.asarray(rec.channels["signal"].data, float)
 
 
+def _truth_params(spec: dict) -> dict:
+    """The truth in the named hypothesis' parameters (for the score table's fitted column)."""
+    kind = spec["kind"]
+    if kind == "tooth_damage":
+        return {"tooth_stiffness_loss": float(spec["stiffness_loss"])}
+    if kind == "misalignment":
+        return {"misalignment_depth": float(spec["depth"]), "misalignment_phase": 0.0}
+    if kind == "eccentricity":
+        e, phi = float(spec["eccentricity_m"]), float(spec.get("phase_rad", 0.0))
+        return {"eccentricity_cos": e * np.cos(phi), "eccentricity_sin": -e * np.sin(phi)}
+    return {"double_to_single_ratio": float(spec["ratio"])}
+
+
 def build_gear_case(suite: dict, case: dict):
     """(base model, SYNTHETIC recording, info) of a registered case; ``info`` holds
     ``effect_rms`` (m/s), ``noise_sigma``, ``single_cycle_snr``, ``cycle_rms``."""
@@ -109,7 +122,7 @@ def build_gear_case(suite: dict, case: dict):
     rec = _record(suite, truth, sigma, case["seed"])
     info = {"effect_rms": eff, "noise_sigma": sigma, "single_cycle_snr": eff / sigma,
             "cycle_rms": float(np.std(clean_b)), "interference_amplitude": 0.0,
-            "interference_hz": 0.0, "truth_params": dict(case["truth"])}
+            "interference_hz": 0.0, "truth_params": _truth_params(case["truth"])}
     return base, rec, info
 
 
