@@ -20,8 +20,10 @@ def test_cases_cover_the_vocabulary_the_pairs_and_both_stories():
     # every effect of the vocabulary once at least, but nonlinear_stiffness (issue 13): its
     # cases are out of sample (params/suites/diagnose_oos_paper1.yaml's cubic_spring, built
     # with the core's nonlinear_spring, not with the hypothesis) and the SYNTHETIC Duffing
-    # bench (tests/test_diagnose_duffing_bench.py)
-    assert effects == set(EFFECTS) - {"nonlinear_stiffness"}
+    # bench (tests/test_diagnose_duffing_bench.py); and the gear effects of issue 12, whose
+    # cases are on the gear pair (params/suites/diagnose_adams_gear.yaml)
+    gear = {"mesh_stiffness_variation", "tooth_damage", "misalignment", "eccentricity"}
+    assert effects == set(EFFECTS) - {"nonlinear_stiffness"} - gear
     # confusable pairs on the same place: backlash / hertz_contact on the cam-roller contact;
     # unmodelled_mode / profile_error both at 283 Hz (mode band and order 34 x 8.33 Hz)
     cam = {c.effect for c in CASES if c.place.get("element") == "cam_roller"}
