@@ -39,8 +39,8 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 F_CYCLE = 500 / 60
-#: the library before issue 10 (specialised kernel, fast simulate path)
-BASELINE = "fff5e28"
+#: the library before issue 13 section 6 (main e235ce5: the screen, the shared base settle)
+BASELINE = "e235ce5"
 
 
 def friction_case(n_cycles=40):

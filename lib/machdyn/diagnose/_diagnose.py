@@ -246,20 +246,37 @@ def _expected_cost(cand):
     return 7 ** len(axes) + 20 * len(free)
 
 
-def _run_fits(cands, fit_fn, fit_args, *, jobs, seed, progress):
+#: ``(fit_fn, fit_args)`` of the running ``_run_fits``: fork workers inherit it, so the
+#: base model and predictor are not pickled per candidate and keep their identity (the
+#: per-process caches of ``_fit`` are keyed by it)
+_FORK_SHARED = None
+
+
+def _shared_fit(effect, where, params, **kw):
+    fit_fn, fit_args = _FORK_SHARED
+    return fit_fn(effect, where, params, *fit_args, **kw)
+
+
+def _run_fits(cands, fit_fn, fit_args, *, jobs, seed, progress, seeds=None, extra=None,
+              desc="diagnose"):
     """Fit every candidate ``(effect, place, params, signature)``, in worker processes when
     ``jobs > 1`` (fork: the compiled kernel is shared, not recompiled); results in the
     candidates' order. ``fit_fn(effect, place, params, *fit_args, signature=, seed=)`` is
     :func:`fit_candidate` (cycle path) or the time path's fit; the tqdm bar names the
-    candidates being fitted."""
+    candidates being fitted. ``seeds`` (default ``seed + k``) and ``extra`` (keyword
+    arguments of ``fit_fn``, one dict per candidate) are per candidate."""
+    global _FORK_SHARED
     from tqdm.auto import tqdm
-    bar = tqdm(total=len(cands), desc="diagnose", disable=not progress, leave=False)
+    seeds = [seed + k for k in range(len(cands))] if seeds is None else list(seeds)
+    extra = [{} for _ in cands] if extra is None else list(extra)
+    bar = tqdm(total=len(cands), desc=desc, disable=not progress, leave=False)
     fits = []
     try:
         if jobs <= 1:
             for k, (eff, w, params, sig) in enumerate(cands):
                 bar.set_postfix_str(f"fitting {eff}@{w.label}")
-                fits.append(fit_fn(eff, w, params, *fit_args, signature=sig, seed=seed + k))
+                fits.append(fit_fn(eff, w, params, *fit_args, signature=sig, seed=seeds[k],
+                                   **extra[k]))
                 bar.update()
         else:
             import multiprocessing as mp
@@ -267,10 +284,16 @@ def _run_fits(cands, fit_fn, fit_args, *, jobs, seed, progress):
             # longest first (a 7 x 7 coarse grid, many free parameters), so that no worker
             # is left with one long fit at the end
             order = sorted(range(len(cands)), key=lambda k: -_expected_cost(cands[k]))
+            if ctx is not None:
+                _FORK_SHARED = (fit_fn, fit_args)
             with ProcessPoolExecutor(max_workers=int(jobs), mp_context=ctx) as pool:
-                futs = {pool.submit(fit_fn, *cands[k][:3], *fit_args,
-                                    signature=cands[k][3], seed=seed + k): cands[k][:2]
-                        for k in order}
+                if ctx is not None:
+                    futs = {pool.submit(_shared_fit, *cands[k][:3], signature=cands[k][3],
+                                        seed=seeds[k], **extra[k]): cands[k][:2] for k in order}
+                else:
+                    futs = {pool.submit(fit_fn, *cands[k][:3], *fit_args,
+                                        signature=cands[k][3], seed=seeds[k], **extra[k]):
+                            cands[k][:2] for k in order}
                 pending = set(futs)
                 while pending:       # the bar names the candidates being fitted right now
                     done, pending = wait(pending, timeout=0.5, return_when=FIRST_COMPLETED)
@@ -287,14 +310,58 @@ def _run_fits(cands, fit_fn, fit_args, *, jobs, seed, progress):
             order = {(e, w): i for i, (e, w, _p, _s) in enumerate(cands)}
             fits.sort(key=lambda f: order[(f.effect, f.where)])
     finally:
+        _FORK_SHARED = None
         bar.close()
+    return fits
+
+
+#: Candidates refitted in full after the screen (``diagnose(screen=True)``): the best
+#: SCREEN_KEEP by the screen's bic_delta, and every other whose screen bic_delta is at
+#: least SCREEN_BIC_SHARE of the best one's (a gain of the same order).
+SCREEN_KEEP = 4
+SCREEN_BIC_SHARE = 0.5
+
+
+def _plausible(screened) -> list:
+    """Indices of the screened candidates that get the full refit (see SCREEN_KEEP)."""
+    ok = [i for i, f in enumerate(screened) if f.error is None and f.start is not None]
+    ok.sort(key=lambda i: screened[i].bic_delta)
+    keep = set(ok[:SCREEN_KEEP])
+    if ok and screened[ok[0]].bic_delta < 0:
+        best = screened[ok[0]].bic_delta
+        keep |= {i for i in ok if screened[i].bic_delta <= SCREEN_BIC_SHARE * best}
+    return sorted(keep)
+
+
+def _screen_and_fit(cands, fit_args, *, jobs, seed, progress, screen):
+    """Every candidate's fit: with ``screen``, a cheap screen of all
+    (``fit_candidate(..., screen=True)``) and the full refit of the plausible ones
+    (:func:`_plausible`), continued from the screen's best scan point with the candidate's
+    own seed; the others keep their screen scores (they stay in the family of the max-T
+    test). Without, the full fit of every candidate."""
+    from ._fit import prewarm_base
+    prewarm_base(*fit_args)
+    if not screen:
+        return _run_fits(cands, fit_candidate, fit_args, jobs=jobs, seed=seed,
+                         progress=progress)
+    fits = _run_fits(cands, fit_candidate, fit_args, jobs=jobs, seed=seed, progress=progress,
+                     extra=[{"screen": True} for _ in cands], desc="screen")
+    pick = _plausible(fits)
+    refits = _run_fits([cands[i] for i in pick], fit_candidate, fit_args, jobs=jobs,
+                       seed=seed, progress=progress, seeds=[seed + i for i in pick],
+                       extra=[{"start": fits[i].start} for i in pick], desc="refit")
+    for i, f in zip(pick, refits):
+        f.runtime_s += fits[i].runtime_s
+        f.nfev += fits[i].nfev
+        f.cycles_simulated += fits[i].cycles_simulated
+        fits[i] = f
     return fits
 
 
 def diagnose(model, recording, *, channel=None, effects=None, jobs=1, false_alarm_rate=0.01,
              seed=0, out_dir=None, progress=True, band_hz=None, cycles_per_rev=1,
              max_steps=3, n_boot=None, max_candidates=60, figures=True,
-             warm_start=True, validation=None, hold=None) -> DiagnosisResult:
+             warm_start=True, validation=None, hold=None, screen=True) -> DiagnosisResult:
     """Find where a model and a recording differ, name the missing physics, refit, iterate.
 
     Parameters
@@ -336,6 +403,11 @@ def diagnose(model, recording, *, channel=None, effects=None, jobs=1, false_alar
     validation : Recording or path, optional
         Records without a cycle only: a second recording held out for scoring
         (``docs/diagnose.md``, "Records without a cycle").
+    screen : bool
+        Two stages (default): every candidate is screened (its coarse scan at a looser
+        settling tolerance, scored on the best scan point) and only the plausible ones
+        are refitted in full (``SCREEN_KEEP``, ``SCREEN_BIC_SHARE``); False: the full fit
+        of every candidate (the diagnoser before issue 13, section 6).
     warm_start : bool
         Start every simulation from the base model's (or the previous evaluation's)
         settled state (default); False: from rest (slower, for comparison).
@@ -401,9 +473,8 @@ def diagnose(model, recording, *, channel=None, effects=None, jobs=1, false_alar
         cands = _candidates(hyps, current, mm_k, al_k, sim, exclude=tried,
                             hold=hold)[:int(max_candidates)]
         data = prepare_fit_data(al_k)
-        fits = _run_fits(cands, fit_candidate, (current, predictor, data), jobs=jobs,
-                         seed=seed + 1000 * k,
-                         progress=progress)
+        fits = _screen_and_fit(cands, (current, predictor, data), jobs=jobs,
+                               seed=seed + 1000 * k, progress=progress, screen=screen)
         dec = decide(fits, alpha, seed=seed + 1000 * k)
         steps.append(DiagnosisStep(k + 1, al_k, mm_k, fits, dec, sim.channel))
         if dec.best is None:

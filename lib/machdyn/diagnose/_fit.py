@@ -490,6 +490,11 @@ class CyclePredictor:
 #: the fitted candidate): their remaining transient adds < 0.01 % to the residual variance.
 FINAL_FRACTION = 0.01
 
+#: Settling tolerance (x noise floor) of the screen's scan points (``fit_candidate(...,
+#: screen=True)``): they only rank grid points whose costs differ by far more than the
+#: remaining transient (5x looser than :data:`CyclePredictor.warm_fraction`).
+SCREEN_FRACTION = 0.1
+
 #: A fitted candidate whose settled motion from rest differs from the warm-started fit's by
 #: more than this fraction of the noise floor (RMS) is refitted from the motion from rest.
 ATTRACTOR_FRACTION = 0.1
@@ -497,6 +502,46 @@ ATTRACTOR_FRACTION = 0.1
 #: Output samples simulated past a cycle's end (and before a warm start's first cycle):
 #: the FIR stage of the output decimation feels ~10 samples at each edge of a run.
 PAD_SAMPLES = 24
+
+
+#: The base model's settled cycle per (model, warm state, step, noise floor, grid): every
+#: candidate of a step whose bounds keep the base step re-settles the same base model from
+#: the same state at the same step - the same numbers, computed once per process (the fork
+#: workers of ``diagnose(jobs=...)`` inherit the parent's entry, ``_diagnose._run_fits``).
+#: Keyed by object identity (the entry keeps the objects alive, so an id is never reused).
+_BASE_SETTLE_CACHE: "OrderedDict[tuple, tuple]" = OrderedDict()
+_BASE_SETTLE_CACHE_SIZE = 8
+
+
+def _settled_base(predictor, model, dt, lim, sigma):
+    """(CycleSimulation, SimulationState, fresh) of ``model`` settled from the predictor's
+    warm state at step ``dt`` to :data:`FINAL_FRACTION` of ``sigma`` (memoised,
+    :data:`_BASE_SETTLE_CACHE`; ``fresh``: simulated by this call)."""
+    key = (id(model), id(predictor.warm_state), predictor.target, predictor.cycle_frequency_hz,
+           predictor.samples_per_cycle, predictor.max_order, predictor.min_order,
+           predictor.offset_rad, predictor.output_samples, predictor.warm, predictor.max_warm,
+           predictor.settle_rel, float(dt), float(sigma))
+    hit = _BASE_SETTLE_CACHE.get(key)
+    if hit is not None:
+        _BASE_SETTLE_CACHE.move_to_end(key)
+        return hit[2], hit[3], False
+    sim, state = predictor.run_warm(model, dt_s=dt, stability=lim, noise_floor=sigma,
+                                    fraction=FINAL_FRACTION, max_cycles=predictor.max_warm)
+    _BASE_SETTLE_CACHE[key] = (model, predictor.warm_state, sim, state)
+    while len(_BASE_SETTLE_CACHE) > _BASE_SETTLE_CACHE_SIZE:
+        _BASE_SETTLE_CACHE.popitem(last=False)
+    return sim, state, True
+
+
+def prewarm_base(model, predictor, data):
+    """Settle the base model at its own step once (:func:`_settled_base`), before the fits
+    fork: every candidate whose bounds keep that step then finds it in the cache."""
+    try:
+        lim = _stability_of(model)
+        dt = auto_time_step(lim.dt_max_s, predictor.output_rate_hz, SAFETY)
+        _settled_base(predictor, model, dt, lim, data.sigma)
+    except (MachdynInputError, ValueError, FloatingPointError):
+        pass
 
 
 def _period_settled(chans, tol):
@@ -605,6 +650,8 @@ class CandidateFit:
     cycles_simulated: int = 0
     kernel_signatures: int = 0
     restarts: int = 0                               # fits repeated on the motion from rest
+    screened: bool = False                          # scored by the screen (fit_candidate)
+    start: dict | None = None                       # what a refit continues from (screen)
     offset_deg: float | None = None                 # angle offset re-estimated for the fit
     base_offset_deg: float | None = None            # ... and for the base model
     error: str | None = None
@@ -685,18 +732,28 @@ _STABILITY_CACHE: "OrderedDict[bytes, object]" = OrderedDict()
 _STABILITY_CACHE_SIZE = 512
 
 
-def _stability_of(model):
-    """:func:`stable_time_step` of ``model``, memoised on a digest of every array the
-    sweep reads (masses, initial positions, element/coupling/table arrays, the swept
-    coordinates): the same values give the same limit, whichever Model object holds them."""
-    cm = model.compile() if hasattr(model, "compile") else model
+def _values_digest(model) -> bytes:
+    """Digest of every array of the compiled ``model`` (masses, initial positions,
+    element/coupling/table arrays, the swept coordinates): equal digests, equal models,
+    whichever Model object holds them (a model pickled to a worker process included)."""
+    from machdyn.models.simulate import _compiled
+    cm = _compiled(model)
     h = hashlib.sha1()
     for arr in (cm.mass, cm.w_init) + tuple(cm.arrays) + (cm.imp_ab, cm.imp_c):
         a = np.ascontiguousarray(arr)
         h.update(repr((a.dtype.str, a.shape)).encode())
         h.update(a.tobytes())
     h.update(repr((cm.table_coords, len(cm.model.inputs))).encode())
-    key = h.digest()
+    return h.digest()
+
+
+def _stability_of(model):
+    """:func:`stable_time_step` of ``model``, memoised on :func:`_values_digest` (the
+    arrays the sweep reads): the same values give the same limit, whichever Model object
+    holds them."""
+    from machdyn.models.simulate import _compiled
+    cm = _compiled(model)
+    key = _values_digest(cm)
     lim = _STABILITY_CACHE.get(key)
     if lim is None:
         lim = stable_time_step(cm)
@@ -830,7 +887,7 @@ def _whitened_cycle_errors(data, base, cand):
 def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data: FitData, *,
                   signature=0.0, seed=0, max_nfev=40, n_coarse=7, describe_sim=None,
                   refit_offset_deg=REFIT_OFFSET_DEG, coarse_levels=2,
-                  whiten_heldout=True) -> CandidateFit:
+                  whiten_heldout=True, screen=False, start=None) -> CandidateFit:
     """Fit one candidate and score it (see the module docstring).
 
     Parameters
@@ -862,6 +919,17 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
     coarse_levels : int
         2 (default): a one-parameter coarse scan is followed by a second one of
         ``n_coarse - 2`` values between the best value's neighbours; 1: one scan.
+    screen : bool
+        True: the cheap **screen** of the two-stage diagnosis (``_diagnose``): the coarse
+        scan alone, each point settled to :data:`SCREEN_FRACTION` of the noise floor, no
+        least squares and no settled-from-rest check; the candidate is scored (held-out
+        improvement, BIC, p) on the best scan point's warm-started cycle, ``std`` is None,
+        and :attr:`CandidateFit.start` holds what a refit continues from.
+    start : dict, optional
+        A screen's :attr:`CandidateFit.start` (narrowed bounds, step, best scan point):
+        the fit skips the bound sweep and the coarse scan and runs the least squares and
+        the scored predictions from that point — the fit it would have made after the
+        same scan.
     refit_offset_deg : float or None
         Every prediction (base model, each evaluation, the fitted candidate) is re-aligned
         to the training TSA within +- this bound (:func:`refine_offset`, the alignment's
@@ -894,7 +962,10 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
     fixed = {p.name: p.value for p in params}
     nfev, cycles = [0], [0]
     try:
-        params, dt, lim = _stable_bounds(hyp, model, where, params, free, predictor)
+        if start is None:
+            params, dt, lim = _stable_bounds(hyp, model, where, params, free, predictor)
+        else:
+            params, dt, lim = list(start["params"]), start["dt"], start["lim"]
         fixed = {p.name: p.value for p in params}
         sigma = data.sigma
         # warm starts (CyclePredictor.run_warm): the base model from the predictor's warm
@@ -902,10 +973,8 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
         # candidate's step; every evaluation from the settled state of the nearest point
         # evaluated before (fitted coordinates z; the first from the base model's), settled
         # again to warm_fraction x the noise floor - 2-6 cycles instead of 10-40 from rest
-        base_sim, base_state = predictor.run_warm(model, dt_s=dt, stability=lim,
-                                                  noise_floor=sigma, fraction=FINAL_FRACTION,
-                                                  max_cycles=predictor.max_warm)
-        cycles[0] += base_sim.cycles_simulated
+        base_sim, base_state, fresh = _settled_base(predictor, model, dt, lim, sigma)
+        cycles[0] += base_sim.cycles_simulated if fresh else 0
         base = realign(base_sim.channel, "base_offset_deg")
         y_tr = data.band(data.train_tsa)
         chain = {"state": base_state}
@@ -924,14 +993,21 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
             pts = np.array(list(states))
             return states[tuple(pts[int(np.argmin(np.sum((pts - z) ** 2, axis=1)))])]
 
+        last_sim = [None]
+
         def predict(z):
             nfev[0] += 1
+            last_sim[0] = None
             z = np.asarray(z, float)
+            if tuple(z) in channels:     # the same point again (the least-squares start is
+                return realign(channels[tuple(z)])  # the scan's best, a bound's one-sided FD)
             sim, st = predictor.run_warm(hyp.apply(model, where, values(z)), nearest_state(z),
-                                         dt_s=dt, stability=lim, noise_floor=sigma)
+                                         dt_s=dt, stability=lim, noise_floor=sigma,
+                                         fraction=SCREEN_FRACTION if screen else None)
             cycles[0] += sim.cycles_simulated
             states[tuple(z)] = st
             channels[tuple(z)] = sim.channel
+            last_sim[0] = sim
             return realign(sim.channel)
 
         big = None
@@ -952,8 +1028,12 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
         z0 = np.array([_to_z(params[i], params[i].value) for i in free])
         zlo = np.array([_to_z(params[i], params[i].lo) for i in free])
         zhi = np.array([_to_z(params[i], params[i].hi) for i in free])
-        if free:
+        best_sim = None
+        if free and start is not None:
+            best_z = np.asarray(start["z"], float)
+        elif free:
             best_z, best_c = z0, float(np.sum(resid(z0) ** 2))
+            best_sim = last_sim[0]
             axes = [free.index(i) for i in hyp.coarse_parameters if i in free][:2]
             if axes and n_coarse > 1:
                 grids = [np.linspace(zlo[j], zhi[j], n_coarse)
@@ -968,7 +1048,7 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
                     z[axes] = point
                     c = float(np.sum(resid(z) ** 2))
                     if c < best_c:
-                        best_z, best_c = z, c
+                        best_z, best_c, best_sim = z, c, last_sim[0]
                 if len(axes) == 1 and coarse_levels > 1:
                     # a second, finer scan between the best point's neighbours: the cost of
                     # a ringing mismatch oscillates with the natural frequency (the phase
@@ -982,14 +1062,23 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
                         z[j] = zj
                         c = float(np.sum(resid(z) ** 2))
                         if c < best_c:
-                            best_z, best_c = z, c
-            start = np.clip(best_z, zlo + 1e-9 * (zhi - zlo), zhi - 1e-9 * (zhi - zlo))
-            ls = least_squares(resid, start, bounds=(zlo, zhi), x_scale="jac",
+                            best_z, best_c, best_sim = z, c, last_sim[0]
+        if free and screen:
+            if best_sim is None:
+                raise MachdynInputError("no point of the coarse scan could be simulated",
+                                        field="model", fix="check the hypothesis' bounds")
+            z_hat, jac = best_z, None
+        elif free:
+            z_start = np.clip(best_z, zlo + 1e-9 * (zhi - zlo), zhi - 1e-9 * (zhi - zlo))
+            ls = least_squares(resid, z_start, bounds=(zlo, zhi), x_scale="jac",
                                jac=lambda z: _central_jacobian(resid, z, zlo, zhi),
                                method="trf", max_nfev=max_nfev * len(free), xtol=1e-6, ftol=1e-8)
             z_hat, jac = ls.x, ls.jac
         else:
             z_hat, jac = np.zeros(0), np.zeros((y_tr.size, 0))
+        out.start = {"params": list(params), "dt": dt, "lim": lim,
+                     "z": np.asarray(best_z if free else z_hat, float)}
+        out.screened = bool(screen)
         # the scored prediction. A machine with clearances can have coexisting periodic
         # motions (paper 1 with twice the cam-roller clearance: two, 2.9 % of the RMS apart,
         # one reached from rest, one from the base model's settled motion); the
@@ -1005,7 +1094,7 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
         def train_rss(sim):
             return float(np.sum((y_tr - data.band(realign(sim.channel))) ** 2))
 
-        for attempt in range(2):
+        for attempt in range(0 if screen and free else 2):
             vals = values(z_hat)
             out.model = hyp.apply(model, where, vals)
             key = tuple(np.asarray(z_hat, float))
@@ -1035,10 +1124,14 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
                                jac=lambda z: _central_jacobian(resid, z, zlo, zhi),
                                method="trf", max_nfev=max_nfev * len(free), xtol=1e-6, ftol=1e-8)
             z_hat, jac = ls.x, ls.jac
+        if screen and free:         # scored on the best scan point's warm-started cycle
+            vals = values(z_hat)
+            out.model = hyp.apply(model, where, vals)
+            cand = best_sim
         s_c = realign(cand.channel, "offset_deg")
         dev = data.band(data.train_cycles - data.train_tsa) / data.sigma     # (N, M)
         std_z = np.full(len(free), np.nan)
-        if free:
+        if free and jac is not None:
             a = jac.T @ jac
             g = dev @ jac                                                     # (N, p)
             meat = np.cov(g, rowvar=False, ddof=1).reshape(len(free), len(free)) / dev.shape[0]
