@@ -190,3 +190,25 @@ def test_stability_memo_returns_the_sweep_of_the_same_values_only(paper1):
     heavy = paper1.with_params("cam_roller", clearance_total=2.0 * paper1.element(
         "cam_roller").params["clearance_total"])
     assert _stability_of(heavy) == stable_time_step(heavy)
+
+
+def test_stability_memo_shares_the_sweep_of_a_model_that_differs_by_a_friction_only(paper1):
+    # the sweep linearises springs and contacts only (friction has no tangent stiffness):
+    # the coulomb_friction hypothesis' corners (another seal force, a new friction element)
+    # reuse the base model's sweep, which is exactly what stable_time_step gives for them;
+    # a stiffness edit next to the friction is swept anew
+    from machdyn.diagnose._fit import _stability_of
+    from machdyn.integrators.stability import stable_time_step
+    from machdyn.models import Element
+    # (paper 1's guide friction reads its tan(psi) from a table over a coordinate the
+    # sweep then moves: that one is a different key)
+    base = paper1.without_element("guide_friction")
+    for ref, edited in ((paper1, paper1.with_params("guide_friction", seal_force=40.0)),
+                        (base, base.with_element(Element("f1", "coulomb_friction", "ground",
+                                                         "y3", {"mu": 1e-3, "seal_force": 5.0,
+                                                                "normal_from": "rod"})))):
+        first = _stability_of(ref)
+        assert _stability_of(edited) is first
+        assert stable_time_step(edited) == first
+    stiff = paper1.with_params("lever", stiffness=4.0 * paper1.element("lever").params["stiffness"])
+    assert _stability_of(stiff) is not first and _stability_of(stiff) == stable_time_step(stiff)

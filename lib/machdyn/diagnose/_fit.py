@@ -747,13 +747,41 @@ def _values_digest(model) -> bytes:
     return h.digest()
 
 
+#: Element types the stability sweep skips (``machdyn.models.modal.linearised_matrices``:
+#: friction and external forces have no tangent stiffness or damping). Every other type,
+#: a future one included, is part of the digest.
+_UNSWEPT_TYPES = None
+
+
+def _stability_digest(cm) -> bytes:
+    """Digest of what :func:`stable_time_step` reads: masses, initial positions, the rows
+    of the elements it linearises (all but :data:`_UNSWEPT_TYPES`), couplings, tables, implicit
+    dampers, swept coordinates. A model that differs from another only by a friction or
+    an external force (``coulomb_friction`` hypothesis) has the same limit."""
+    global _UNSWEPT_TYPES
+    from machdyn.elements import base as B
+    if _UNSWEPT_TYPES is None:
+        _UNSWEPT_TYPES = np.array([B.COULOMB_FRICTION, B.EXTERNAL_FORCE])
+    rows = ~np.isin(cm.el_type, _UNSWEPT_TYPES)
+    h = hashlib.sha1()
+    el = (cm.el_type, cm.ea_kind, cm.ea_idx, cm.eb_kind, cm.eb_idx, cm.el_fp, cm.el_ip)
+    for arr in (cm.mass, cm.w_init) + tuple(a[rows] for a in el) + \
+            (cm.cp_master, cm.cp_table, cm.cp_c0) + tuple(cm.tables) + (cm.imp_ab, cm.imp_c):
+        a = np.ascontiguousarray(arr)
+        h.update(repr((a.dtype.str, a.shape)).encode())
+        h.update(a.tobytes())
+    h.update(repr((cm.table_coords, len(cm.model.inputs), np.flatnonzero(rows).tolist()
+                   if cm.imp_c.size else None)).encode())
+    return h.digest()
+
+
 def _stability_of(model):
-    """:func:`stable_time_step` of ``model``, memoised on :func:`_values_digest` (the
-    arrays the sweep reads): the same values give the same limit, whichever Model object
+    """:func:`stable_time_step` of ``model``, memoised on :func:`_stability_digest` (the
+    values the sweep reads): the same values give the same limit, whichever Model object
     holds them."""
     from machdyn.models.simulate import _compiled
     cm = _compiled(model)
-    key = _values_digest(cm)
+    key = _stability_digest(cm)
     lim = _STABILITY_CACHE.get(key)
     if lim is None:
         lim = stable_time_step(cm)
