@@ -7,8 +7,8 @@ run_all.py; ``--smoke``: a 17-cycle record, 2 candidates, jobs=1 only, for
 tests/test_benchmarks_smoke.py). Not a test: nothing here asserts about times (the tests in
 tests/test_diagnose_*.py check the diagnosis).
 
-**Today vs now** (``--baseline REF``, default :data:`BASELINE`, the library before the
-speed work of issue 10; ``--baseline none`` skips it): the friction case with jobs=2 runs
+**Today vs now** (``--baseline REF``, default :data:`BASELINE`, main e235ce5: the library
+before the two-stage fit of issue 13 section 6; ``--baseline none`` skips it): the friction case with jobs=2 runs
 twice in fresh processes of this run, once with this tree's library and once with the
 library of commit REF (``git archive``), the ratio of their wall times and whether the
 verdict and the accepted sequence are the same are printed.
@@ -80,15 +80,21 @@ def _signatures():
 def run_case(model, rec, *, jobs, warm=True, max_steps=2, max_candidates=60):
     """One diagnose(); returns a dict of wall time, verdict, counts."""
     from machdyn.diagnose import diagnose
+    import resource
     sig0 = _signatures()
-    t0 = time.perf_counter()
+
+    def cpu():      # this process + its finished children (the fork workers of each step)
+        s, c = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+        return s.ru_utime + s.ru_stime + c.ru_utime + c.ru_stime
+
+    c0, t0 = cpu(), time.perf_counter()
     res = diagnose(model, rec, jobs=jobs, seed=0, max_steps=max_steps, progress=False,
                    warm_start=warm, max_candidates=max_candidates, figures=False)
-    wall = time.perf_counter() - t0
+    wall, cpu_s = time.perf_counter() - t0, cpu() - c0
     fits = [f for s in res.steps for f in s.fits]
     nfev = sum(f.nfev for f in fits)
     cycles = sum(f.cycles_simulated for f in fits)
-    return {"wall_s": wall, "verdict": res.verdict,
+    return {"wall_s": wall, "cpu_s": cpu_s, "verdict": res.verdict,
             "best": None if res.best is None else res.best.label,
             "sequence": [s.decision.best.label for s in res.steps if s.decision.best],
             "candidates": len(fits), "nfev": nfev, "cycles": cycles,
@@ -212,6 +218,13 @@ def main(argv=None):
                   f"{today['wall_s']:.1f} s, now {res['wall_s']:.1f} s; verdicts "
                   f"{'the same' if same else 'DIFFER'}: {res['verdict']} {res['sequence']}"
                   + ("" if same else f" vs {today['verdict']} {today['sequence']}"))
+            if "cpu_s" in today and "cpu_s" in res:
+                print(f"{'friction: CPU time today / ' + labels[name]:<58} "
+                      f"{today['cpu_s'] / res['cpu_s']:>10.2f}  today {today['cpu_s']:.1f} s, "
+                      f"now {res['cpu_s']:.1f} s (process + fork workers: robust to the load)")
+            print(f"{'friction: simulated cycles today / ' + labels[name]:<58} "
+                  f"{today['cycles'] / max(res['cycles'], 1):>10.2f}  today {today['cycles']} "
+                  f"in {today['nfev']} evaluations, now {res['cycles']} in {res['nfev']}")
     if ("friction", 2, False) in rows:
         c, w = rows[("friction", 2, False)], rows[("friction", 2, True)]
         print(f"{'friction: wall cold start / warm start (jobs=2)':<58} "
