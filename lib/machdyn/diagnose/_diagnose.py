@@ -316,8 +316,10 @@ def _run_fits(cands, fit_fn, fit_args, *, jobs, seed, progress, seeds=None, extr
 
 
 #: Candidates refitted in full after the screen (``diagnose(screen=True)``): the best
-#: SCREEN_KEEP by the screen's bic_delta, and every other whose screen bic_delta is at
-#: least SCREEN_BIC_SHARE of the best one's (a gain of the same order).
+#: SCREEN_KEEP by the screen's bic_delta, every other whose screen bic_delta is at least
+#: SCREEN_BIC_SHARE of the best one's (a gain of the same order), and every candidate the
+#: screen could not scan (a hypothesis without coarse parameters, e.g. speed_fluctuation:
+#: its screen is its start value only, which says nothing about its fit).
 SCREEN_KEEP = 4
 SCREEN_BIC_SHARE = 0.5
 
@@ -326,7 +328,7 @@ def _plausible(screened) -> list:
     """Indices of the screened candidates that get the full refit (see SCREEN_KEEP)."""
     ok = [i for i, f in enumerate(screened) if f.error is None and f.start is not None]
     ok.sort(key=lambda i: screened[i].bic_delta)
-    keep = set(ok[:SCREEN_KEEP])
+    keep = set(ok[:SCREEN_KEEP]) | {i for i in ok if not screened[i].start.get("scanned", True)}
     if ok and screened[ok[0]].bic_delta < 0:
         best = screened[ok[0]].bic_delta
         keep |= {i for i in ok if screened[i].bic_delta <= SCREEN_BIC_SHARE * best}

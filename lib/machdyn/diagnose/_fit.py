@@ -1056,13 +1056,14 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
         z0 = np.array([_to_z(params[i], params[i].value) for i in free])
         zlo = np.array([_to_z(params[i], params[i].lo) for i in free])
         zhi = np.array([_to_z(params[i], params[i].hi) for i in free])
-        best_sim = None
+        best_sim, scanned = None, False
         if free and start is not None:
             best_z = np.asarray(start["z"], float)
         elif free:
             best_z, best_c = z0, float(np.sum(resid(z0) ** 2))
             best_sim = last_sim[0]
             axes = [free.index(i) for i in hyp.coarse_parameters if i in free][:2]
+            scanned = bool(axes and n_coarse > 1)
             if axes and n_coarse > 1:
                 grids = [np.linspace(zlo[j], zhi[j], n_coarse)
                          for a, j in enumerate(axes)]
@@ -1105,7 +1106,7 @@ def fit_candidate(effect, where, params, model, predictor: CyclePredictor, data:
         else:
             z_hat, jac = np.zeros(0), np.zeros((y_tr.size, 0))
         out.start = {"params": list(params), "dt": dt, "lim": lim,
-                     "z": np.asarray(best_z if free else z_hat, float)}
+                     "z": np.asarray(best_z if free else z_hat, float), "scanned": scanned}
         out.screened = bool(screen)
         # the scored prediction. A machine with clearances can have coexisting periodic
         # motions (paper 1 with twice the cam-roller clearance: two, 2.9 % of the RMS apart,
