@@ -158,6 +158,8 @@ def main(argv=None):
     ap.add_argument("--specialised", action="store_true",
                     help="also run the friction case with MACHDYN_KERNEL=specialised, on an "
                          "empty kernel cache and again on the filled one")
+    ap.add_argument("--profile", action="store_true",
+                    help="only the friction case, jobs=1, under cProfile (top 40 cumulative)")
     ap.add_argument("--baseline", default=BASELINE,
                     help=f"git ref of the 'today' library (default {BASELINE}; 'none' skips)")
     args = ap.parse_args(argv)
@@ -165,6 +167,15 @@ def main(argv=None):
     # warm the kernel (numba cache) so no row pays the compile/load
     simulate(load_model(ROOT / "params" / "models" / "dalpiaz1992_3dof.yaml"), 0.01)
     n_cyc, steps = (24, 1) if args.quick else (40, 2)
+    if args.profile:
+        import cProfile
+        import pstats
+        m, r = friction_case(n_cyc)
+        prof = cProfile.Profile()
+        row = prof.runcall(run_case, m, r, jobs=1, max_steps=steps)
+        print(f"friction jobs=1 (cProfile on): {row}")
+        pstats.Stats(prof).sort_stats("cumulative").print_stats(40)
+        return {("friction", 1, True): row}
     n_cand, jobs_list = 60, (1, 2)
     if args.smoke:
         n_cyc, steps, n_cand, jobs_list = 17, 1, 2, (1,)

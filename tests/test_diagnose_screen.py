@@ -127,3 +127,25 @@ def test_two_stage_diagnosis_decides_as_the_full_fit_of_every_candidate(oscillat
         assert any(f.screened for f in fits) and not fast.best.screened
     else:
         assert fast.verdict == full.verdict == "no_significant_mismatch"
+
+
+def test_the_screen_refits_the_best_and_every_candidate_it_could_not_scan():
+    # the rule alone (no simulation): the best SCREEN_KEEP by the screen's bic_delta, those
+    # with at least SCREEN_BIC_SHARE of the best gain, and every unscanned candidate (a
+    # hypothesis without coarse parameters: its screen is its start value, which says
+    # nothing - the suite's speed_fluctuation_1x case was lost that way); failures never
+    from machdyn.diagnose._diagnose import SCREEN_BIC_SHARE, SCREEN_KEEP, _plausible
+    from machdyn.diagnose._fit import CandidateFit
+    from machdyn.diagnose.hypotheses import Place
+
+    def fit(bic, scanned=True, error=None):
+        f = CandidateFit("x", Place(dofs=("a",)), bic_delta=bic, error=error)
+        f.start = {"scanned": scanned}
+        return f
+
+    bics = [-100.0, -60.0, -55.0, -40.0, -30.0, -10.0, -5.0, 3.0]
+    fits = [fit(b) for b in bics] + [fit(50.0, scanned=False), fit(-500.0, error="boom")]
+    keep = _plausible(fits)
+    expect = set(range(SCREEN_KEEP)) | {i for i, b in enumerate(bics)
+                                        if b <= SCREEN_BIC_SHARE * bics[0]} | {8}
+    assert set(keep) == expect and 9 not in keep and 7 not in keep
