@@ -322,8 +322,8 @@ def test_gap_contact_compressive_only_separates_where_the_force_vanishes():
     assert abs(clipped.energy_residual()[-1]) < 1e-4 * 0.5 * m * v0 ** 2
     assert clipped.energy["dissipated"][-1] == pytest.approx(0.5 * m * (v0 ** 2 - v_after ** 2),
                                                              rel=1e-3)
-    # (no reference-path check: solve_ivp on a one-sided gap_contact drop returns one sample
-    # short, "reference produced 1600 of 1601 samples", with or without the option; reported)
+    # (the reference path's "1600 of 1601 samples" on such a drop is fixed and tested against
+    # the closed-form bounce in tests/test_reference_events.py)
     # the default (and compressive_only: false) keeps Eq. (3): the damper pulls at the end
     for pulls in (simulate(model(None), 1.6e-3, dt_s=1e-7),
                   simulate(model(False), 1.6e-3, dt_s=1e-7)):

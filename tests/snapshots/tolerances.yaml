@@ -58,6 +58,8 @@ adams_gear_fig06_08_housing_velocity: {rel: 0.02, abs: 1.0e-6}
 adams_gear_table2_doe: {rel: 0.02, abs: 1.0e-6}
 # adams-gear faults: the same gear-pair simulations, TSA + indicator ratios on seeded noise
 adams_gear_faults_tsa: {rel: 0.02, abs: 1.0e-6}
+# issue 12 diagnosis on a gear: fast mode diagnoses one null and one case on 3 candidates
+adams_gear_diagnosis: {rel: 0.05, abs: 1.0e-6}
 
 # issue 13 out-of-sample suite: the notebook reads a committed score file (no simulation): exact
 diagnose_oos_suite: {rel: 1.0e-9, abs: 1.0e-9}
