@@ -34,7 +34,7 @@ def test_bench_integrators_smoke():
     lines = []
     rows = mod.main(["--smoke"], out=lines.append)
     names = [r[0] for r in rows]
-    assert any(n.startswith("per step: specialised") for n in names)
+    assert any(n.startswith("per step (CPU): specialised") for n in names)
     assert any(n.startswith("simulate() per 500-rpm") for n in names)
     variants = [r for r in rows if "edited variants" in r[0]][0]
     assert variants[2].endswith("-> 1")          # no edit recompiled a kernel
