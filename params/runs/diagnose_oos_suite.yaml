@@ -1,5 +1,5 @@
 notebook: diagnose_oos_suite.ipynb
-description: "the registered out-of-sample suite of issue 13 (paper 1's mechanism, SYNTHETIC reference-path truths): the committed re-score of the test part with the diagnoser of 2026-12-17 (screen + refit, the gear and cubic vocabulary; 6 of 12 cases scored when the session's report was made), read and reported (no scoring in the notebook); confusion matrix; evidence out_of_sample"
+description: "the registered out-of-sample suite of issue 13 (paper 1's mechanism, SYNTHETIC reference-path truths): the committed re-score of the test part with the diagnoser of 2026-12-17 (screen + refit, the gear and cubic vocabulary; all 12 cases), read and reported (no scoring in the notebook); confusion matrix; evidence out_of_sample"
 paper: machdyn
 item: "out-of-sample suite (issue 13), test part"
 parameters:            # injected by papermill
@@ -7,6 +7,6 @@ parameters:            # injected by papermill
   seed: 0
   output_dir: figures/diagnose_oos_suite
   suite_file: params/suites/diagnose_oos_paper1.yaml
-  score_file: data/synthetic/oos_paper1/scores/test_v1_rescore_2026-12-17.json
+  score_file: data/synthetic/oos_paper1/scores/test_v1.json
   score_label: "re-score of 2026-12-17 (screen + refit; vocabulary with the gear family and nonlinear_stiffness)"
   refit_gain_target: 0.5
