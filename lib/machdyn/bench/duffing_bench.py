@@ -84,19 +84,22 @@ def random_drive(fs_hz, duration_s, band_hz, rms, seed) -> np.ndarray:
     return f * (float(rms) / np.std(f))
 
 
+def _spring_text(b: DuffingBench, dof: str, *, cubic: bool) -> str:
+    """The model-file entry of the bench's spring from ground to ``dof``: the truth's
+    hardening cubic (``k x + k3 x^3`` with the bench's damping) or the user's linear
+    spring-damper."""
+    if cubic:
+        return (f"  - id: spring\n    type: nonlinear_spring\n    between: [ground, {dof}]\n"
+                f"    coefficients: {{values: [{b.k!r}, 0, {b.k3!r}], force_unit: N, length_unit: m}}\n"
+                f"    damping: {{value: {b.c!r}, unit: N*s/m}}\n"
+                "    stability_deflection: {value: 6, unit: mm}\n")
+    return (f"  - id: spring\n    type: spring_damper\n    between: [ground, {dof}]\n"
+            f"    stiffness: {{value: {b.k!r}, unit: N/m}}\n"
+            f"    damping: {{value: {b.c!r}, unit: N*s/m}}\n")
+
+
 def _model_text(b: DuffingBench, record: str, *, cubic: bool) -> str:
-    spring = (f"""  - id: spring
-    type: nonlinear_spring
-    between: [ground, x]
-    coefficients: {{values: [{b.k!r}, 0, {b.k3!r}], force_unit: N, length_unit: m}}
-    damping: {{value: {b.c!r}, unit: N*s/m}}
-    stability_deflection: {{value: 6, unit: mm}}
-""" if cubic else f"""  - id: spring
-    type: spring_damper
-    between: [ground, x]
-    stiffness: {{value: {b.k!r}, unit: N/m}}
-    damping: {{value: {b.c!r}, unit: N*s/m}}
-""")
+    spring = _spring_text(b, "x", cubic=cubic)
     what = ("TRUTH of the SYNTHETIC Duffing bench (cubic spring)" if cubic else
             "the user's first, LINEAR model of the SYNTHETIC Duffing bench")
     return (f"model: duffing_bench_{'truth' if cubic else 'linear'}\n"
@@ -172,18 +175,7 @@ def write_duffing_bench(out_dir, bench: DuffingBench | None = None, *, duration_
 def _inverse_model_text(b: DuffingBench, *, cubic: bool) -> str:
     k_link = float(b.m * (2 * np.pi * LINK_FREQUENCY_FACTOR * b.diagnosis_band_hz) ** 2)
     c_link = float(2 * LINK_DAMPING_RATIO * np.sqrt(k_link * b.m))
-    spring = (f"""  - id: spring
-    type: nonlinear_spring
-    between: [ground, body]
-    coefficients: {{values: [{b.k!r}, 0, {b.k3!r}], force_unit: N, length_unit: m}}
-    damping: {{value: {b.c!r}, unit: N*s/m}}
-    stability_deflection: {{value: 6, unit: mm}}
-""" if cubic else f"""  - id: spring
-    type: spring_damper
-    between: [ground, body]
-    stiffness: {{value: {b.k!r}, unit: N/m}}
-    damping: {{value: {b.c!r}, unit: N*s/m}}
-""")
+    spring = _spring_text(b, "body", cubic=cubic)
     return (f"model: duffing_bench_inverse_{'truth' if cubic else 'linear'}\n"
             "description: inverse setup of the SYNTHETIC Duffing bench - the measured displacement "
             "prescribes x_in, the model predicts the force (the reaction of x_in)\n"
