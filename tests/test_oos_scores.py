@@ -93,3 +93,16 @@ def test_confusion_matrix_figure_shows_the_counts(tmp_path):
     assert [t.get_text() for t in ax.get_yticklabels()] == rows
     out = save_figure(fig, tmp_path, "confusion")
     assert out.exists() and (tmp_path / "confusion.svg").exists()
+
+
+def test_confusion_counts_contrast_with_their_cells():
+    """A count on a light cell is black, on a dark cell white (the gear figure of session 6
+    had white '1's on near-white cells next to a count of 10)."""
+    from matplotlib.colors import to_rgb
+
+    from machdyn.plotting import new_figure
+    from machdyn.plotting.diagnose import draw_confusion
+    fig, ax = new_figure()
+    draw_confusion(ax, ["a", "null"], ["a", "none"], [[1, 0], [0, 10]])
+    colour = {t.get_text(): to_rgb(t.get_color()) for t in ax.texts}
+    assert colour["1"] == (0.0, 0.0, 0.0) and colour["10"] == (1.0, 1.0, 1.0)

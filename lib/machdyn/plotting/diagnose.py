@@ -8,7 +8,7 @@ import numpy as np
 from . import SYNTHETIC_TAG, new_figure
 
 __all__ = ["plot_fit_before_after", "plot_residual_scalogram", "plot_candidate_ranking",
-           "plot_suite_scores", "plot_confusion_matrix"]
+           "plot_suite_scores", "plot_confusion_matrix", "draw_confusion"]
 
 
 def _title(text, synthetic):
@@ -71,7 +71,7 @@ def plot_candidate_ranking(labels, heldout_before, heldout_after, bic_delta, *, 
                label="base model")
     ax.set_yticks(y, [f"{labels[i]}  (dBIC {bic_delta[i]:.0f})" for i in range(n)], fontsize=7)
     ax.set_xlabel("held-out NRMSE [-]")
-    ax.legend(loc="lower right")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8)   # clear of the bars
     ax.set_title(_title("machdyn demo: candidate ranking (held-out NRMSE after refit)", synthetic))
     return fig
 
@@ -108,6 +108,40 @@ def plot_suite_scores(names, heldout_before, heldout_after, passed, *, null_text
     return fig
 
 
+def draw_confusion(ax, rows, cols, counts, *, xlabel="answer of the diagnosis (effect named) [-]",
+                   ylabel="concealed effect (truth) [-]"):
+    """Draw truth x answer counts on ``ax``: a "Blues" image, each non-zero cell annotated
+    with its count in black or white, whichever contrasts with the cell's colour.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    rows, cols : list of str
+        Truth effects and answers.
+    counts : array_like of int, shape (len(rows), len(cols))
+    xlabel, ylabel : str
+
+    Returns
+    -------
+    matplotlib.image.AxesImage
+        The image (for a colour bar).
+    """
+    c = np.asarray(counts, dtype=float).reshape(len(rows), len(cols))
+    im = ax.imshow(c, cmap="Blues", vmin=0, vmax=max(1.0, float(c.max())), aspect="auto")
+    for i in range(len(rows)):
+        for j in range(len(cols)):
+            if c[i, j]:
+                r, g, b, _ = im.cmap(im.norm(c[i, j]))
+                dark = 0.2126 * r + 0.7152 * g + 0.0722 * b < 0.5     # relative luminance
+                ax.text(j, i, f"{int(c[i, j])}", ha="center", va="center", fontsize=9,
+                        color="white" if dark else "black")
+    ax.set_xticks(range(len(cols)), list(cols), rotation=30, ha="right", fontsize=8)
+    ax.set_yticks(range(len(rows)), list(rows), fontsize=8)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    return im
+
+
 def plot_confusion_matrix(rows, cols, counts, *, title, synthetic=True):
     """Truth effect x named effect counts of a scored suite (cells annotated with counts).
 
@@ -122,18 +156,8 @@ def plot_confusion_matrix(rows, cols, counts, *, title, synthetic=True):
     title : str
         Title (names the suite and its split); "[synthetic]" is appended if ``synthetic``.
     """
-    c = np.asarray(counts, dtype=float).reshape(len(rows), len(cols))
     fig, ax = new_figure(figsize=(1.2 * len(cols) + 3.5, 0.6 * len(rows) + 2.6))
-    im = ax.imshow(c, cmap="Blues", vmin=0, vmax=max(1.0, float(c.max())), aspect="auto")
-    for i in range(len(rows)):
-        for j in range(len(cols)):
-            if c[i, j]:
-                ax.text(j, i, f"{int(c[i, j])}", ha="center", va="center",
-                        color="white" if c[i, j] > 0.5 * c.max() else "black")
-    ax.set_xticks(range(len(cols)), list(cols), rotation=30, ha="right", fontsize=8)
-    ax.set_yticks(range(len(rows)), list(rows), fontsize=8)
-    ax.set_xlabel("answer of the diagnosis (effect named) [-]")
-    ax.set_ylabel("concealed effect (truth) [-]")
+    im = draw_confusion(ax, rows, cols, counts)
     fig.colorbar(im, ax=ax, label="cases [count]")
     ax.set_title(_title(title, synthetic), fontsize=9)
     return fig

@@ -96,7 +96,7 @@ def plot_time_ranking(labels, heldout_before, heldout_after, bic_delta, *, chose
                    label="base model (refitted)")
     ax.set_yticks(y, [f"{labels[i]}  (dBIC {bic_delta[i]:.0f})" for i in range(n)], fontsize=7)
     ax.set_xlabel("held-out raw-sample NRMSE [-]")
-    ax.legend(loc="lower right")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0), fontsize=8)   # clear of the bars
     ax.set_title(_title(prefix, "candidate ranking, first step", synthetic))
     return fig
 
