@@ -31,7 +31,7 @@ import sys
 import time
 from pathlib import Path
 
-__all__ = ["SCORE_DIR", "scores_cache_key", "score_file", "load_scores", "score_split",
+__all__ = ["SCORE_DIR", "scores_cache_key", "diagnoser_files", "files_digest", "score_file", "load_scores", "score_split",
            "key_files", "clopper_pearson", "confusion_counts", "truth_effect"]
 
 #: where the split scores are stored (committed)
@@ -48,7 +48,7 @@ def key_files(suite, split: str, case_ids=None) -> list:
     from machdyn.bench._oos_truth import TRUTH_STORE
     from machdyn.paths import resolve
     root = Path(resolve("."))
-    diag = sorted(p.relative_to(root).as_posix() for p in (root / "lib/machdyn/diagnose").rglob("*.py"))
+    diag = diagnoser_files()
     ids = {c.id for c in suite.split(split)} if case_ids is None else set(case_ids)
     truths = sorted(p.relative_to(root).as_posix() for p in (root / TRUTH_STORE).glob("*.npy")
                     if p.name.rsplit("-", 1)[0] in ids)
@@ -69,9 +69,21 @@ def _model_values(suite) -> list:
 def scores_cache_key(suite, split: str, case_ids=None) -> str:
     """sha256 (hex) over the names and bytes of :func:`key_files` of a split (or of some
     of its cases: the key of one case's stored score is ``case_ids=[case.id]``)."""
+    return files_digest(key_files(suite, split, case_ids))
+
+
+def diagnoser_files() -> list:
+    """The diagnoser's source files ``lib/machdyn/diagnose/**/*.py``, repository-relative, sorted."""
+    from machdyn.paths import resolve
+    root = Path(resolve("."))
+    return sorted(p.relative_to(root).as_posix() for p in (root / "lib/machdyn/diagnose").rglob("*.py"))
+
+
+def files_digest(rels) -> str:
+    """sha256 (hex) over the names and bytes of repository-relative files, in the given order."""
     from machdyn.paths import resolve
     h = hashlib.sha256()
-    for rel in key_files(suite, split, case_ids):
+    for rel in rels:
         h.update(rel.encode() + b"\0")
         h.update(Path(resolve(rel)).read_bytes())
     return h.hexdigest()
