@@ -201,3 +201,13 @@ def test_largest_is_relative_to_uncertainty(suite):
     z["m2"] = -0.95                  # u = 2 %: the absolute change (1.9 %) is small ...
     z["mu"] = 0.5                    # ... next to mu's 12.5 %, but the largest relative to u
     assert _largest(suite, z) == "m2"
+
+
+def test_control_with_both_on_is_the_registered_null(suite):
+    """The controls switch ingredients off on the registered stream: both on = null k itself."""
+    from machdyn.studies.dalpiaz1992._null_controls import control_recording
+    _, reg, _ = null_recording(suite, 2)
+    _, ctl = control_recording(suite, 2, perturbed=True, chain=True)
+    _, exact = control_recording(suite, 2, perturbed=False, chain=True)
+    assert np.asarray(reg["signal"]).tobytes() == np.asarray(ctl["signal"]).tobytes()
+    assert np.asarray(reg["signal"]).tobytes() != np.asarray(exact["signal"]).tobytes()

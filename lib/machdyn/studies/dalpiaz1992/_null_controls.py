@@ -1,0 +1,112 @@
+"""Diagnostic controls of the null suite (issue 13 section 5) — NOT registered, run after the result.
+
+The registered nulls (``params/suites/diagnose_nulls_paper1.yaml``) were all false alarms in
+their first chunks, so these controls ask *why*, by switching the two ingredients of a null
+on and off with everything else as registered (seeds, noise, tones, ADC, detection stage):
+
+* ``perturbed``: the base parameters drawn within their uncertainty (as registered) or exact;
+* ``chain``: the recording through the bench's acquisition chain (elliptic anti-alias
+  filter at ``antialias_hz``, causal, then decimation; as registered) or an ideal sensor
+  (the FD kernel's output at the recording rate, no filter).
+
+They are reported as a diagnosis of the registered result, never in place of it
+(``evidence: method_check``, ``criterion_fixed: after_result``).
+"""
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+__all__ = ["CONDITIONS", "control_recording", "run_controls"]
+
+#: (name, perturbed, chain)
+CONDITIONS = (("exact_ideal", False, False), ("perturbed_ideal", True, False),
+              ("exact_chain", False, True), ("perturbed_chain", True, True))
+
+
+def _ideal_record(suite, truth, rng, label):
+    """The registered recording without the acquisition filter: noise, tones, ADC as registered."""
+    from machdyn.bench import quantise
+    from machdyn.bench._acquisition import _pink
+    from machdyn.bench._oos_truth import _channel_parts, _cycle_omega, _fd_signal
+    from machdyn.io import Recording
+    from ._null_suite import _tones
+    acq = suite.acquisition
+    fs = float(acq["rate_hz"])
+    f_cyc = _cycle_omega(truth) / (2 * math.pi)
+    y = _fd_signal(truth, suite, suite.cycles, fs)
+    cycle_rms = float(np.sqrt(np.mean(y ** 2)))
+    tones = _tones(suite, rng, f_cyc)
+    y = y + _pink(rng, y.size, float(suite.noise["rms_relative_to_cycle_rms"]) * cycle_rms,
+                  float(suite.noise["alpha"]))
+    t = np.arange(y.size) / fs
+    amp = float(suite.noise["tone_ratio_to_cycle_rms"]) * cycle_rms
+    for f, ph in tones:
+        y = y + amp * np.sin(2 * np.pi * f * t + ph)
+    y, _, _ = quantise(y, int(acq["adc_bits"]), float(acq["adc_range_m_s2"]))
+    dof, _ = _channel_parts(suite)
+    return Recording.from_arrays(fs, {"signal": y}, quantities={"signal": suite.channel.split(".")[1]},
+                                 dofs={"signal": dof}, synthetic=True, speed_hz=f_cyc,
+                                 source=f"machdyn null-suite control {label} (ideal sensor)")
+
+
+def control_recording(suite, k: int, perturbed: bool, chain: bool):
+    """Null ``k``'s recording with the perturbation and/or the chain switched off.
+
+    The random stream is the registered one (``default_rng([seed_start, k])``, the
+    perturbation drawn first in every condition), so ``perturbed=True, chain=True`` is the
+    registered null ``k`` itself, bit for bit.
+    """
+    from ._null_suite import _paper1, _record, draw_perturbation, perturbed_model
+    rng = np.random.default_rng([suite.seed_start, int(k)])
+    z = draw_perturbation(suite, rng)
+    base = _paper1(suite)
+    truth = perturbed_model(suite, z, base) if perturbed else base
+    label = f"null {k} perturbed={perturbed} chain={chain}"
+    rec = _record(suite, truth, rng, label)[0] if chain else _ideal_record(suite, truth, rng, label)
+    return base, rec
+
+
+def run_controls(suite, indices, conditions=CONDITIONS, *, log=None) -> list:
+    """Detection stage (as registered) on each condition x null index; one row each."""
+    from machdyn.diagnose import diagnose
+    rows = []
+    for name, pert, chain in conditions:
+        for k in indices:
+            t0 = time.perf_counter()
+            base, rec = control_recording(suite, k, pert, chain)
+            res = diagnose(base, rec, max_steps=0, seed=suite.diagnose_seed,
+                           false_alarm_rate=suite.alpha, progress=False, figures=False)
+            mm = res.report.get("mismatch") or {}
+            rows.append({"condition": name, "perturbed": pert, "chain": chain, "k": int(k),
+                         "verdict": res.verdict,
+                         "false_alarm": res.verdict != "no_significant_mismatch",
+                         "p_value": mm.get("p_value"), "bands_hz": mm.get("bands_hz"),
+                         "seconds": time.perf_counter() - t0})
+            if log:
+                log(f"{name} {k}: {res.verdict}", flush=True)
+    return rows
+
+
+def _main() -> int:
+    import json
+    from machdyn.io.atomic import atomic_write_text
+    from machdyn.paths import resolve
+    from ._null_scores import SCORE_DIR
+    from ._null_suite import load_null_suite
+    from ._oos_scores import _clean, _git
+    suite = load_null_suite()
+    rows = run_controls(suite, range(20), CONDITIONS[:3], log=print)
+    out = {"what": "controls (not registered; run after the registered result)",
+           "evidence": "method_check", "criterion_fixed": "after_result",
+           "commit": _git("rev-parse", "HEAD"), "indices": list(range(20)), "rows": _clean(rows)}
+    from pathlib import Path
+    atomic_write_text(Path(resolve(SCORE_DIR)) / "controls_v1.json", json.dumps(out, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    import sys
+    sys.exit(_main())
