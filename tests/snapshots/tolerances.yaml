@@ -63,3 +63,6 @@ adams_gear_diagnosis: {rel: 0.05, abs: 1.0e-6}
 
 # issue 13 out-of-sample suite: the notebook reads a committed score file (no simulation): exact
 diagnose_oos_suite: {rel: 1.0e-9, abs: 1.0e-9}
+
+# issue 13 §5 null suite: the notebook reads committed score files (its live re-runs are only asserted): exact
+diagnose_null_rate: {rel: 1.0e-9, abs: 1.0e-9}

@@ -69,8 +69,9 @@ def control_recording(suite, k: int, perturbed: bool, chain: bool):
     return base, rec
 
 
-def run_controls(suite, indices, conditions=CONDITIONS, *, log=None) -> list:
-    """Detection stage (as registered) on each condition x null index; one row each."""
+def run_controls(suite, indices, conditions=CONDITIONS, *, band_hz=None, log=None) -> list:
+    """Detection stage (as registered; ``band_hz`` passed to diagnose if given, an
+    exploratory narrower band of interest) on each condition x null index; one row each."""
     from machdyn.diagnose import diagnose
     rows = []
     for name, pert, chain in conditions:
@@ -78,9 +79,11 @@ def run_controls(suite, indices, conditions=CONDITIONS, *, log=None) -> list:
             t0 = time.perf_counter()
             base, rec = control_recording(suite, k, pert, chain)
             res = diagnose(base, rec, max_steps=0, seed=suite.diagnose_seed,
-                           false_alarm_rate=suite.alpha, progress=False, figures=False)
+                           false_alarm_rate=suite.alpha, progress=False, figures=False,
+                           band_hz=band_hz)
             mm = res.report.get("mismatch") or {}
-            rows.append({"condition": name, "perturbed": pert, "chain": chain, "k": int(k),
+            rows.append({"condition": name if band_hz is None else f"{name}_band{band_hz:g}Hz",
+                         "band_hz": band_hz, "perturbed": pert, "chain": chain, "k": int(k),
                          "verdict": res.verdict,
                          "false_alarm": res.verdict != "no_significant_mismatch",
                          "p_value": mm.get("p_value"), "bands_hz": mm.get("bands_hz"),
@@ -90,20 +93,28 @@ def run_controls(suite, indices, conditions=CONDITIONS, *, log=None) -> list:
     return rows
 
 
-def _main() -> int:
+def _main(argv=None) -> int:
+    import argparse
     import json
     from machdyn.io.atomic import atomic_write_text
     from machdyn.paths import resolve
     from ._null_scores import SCORE_DIR
     from ._null_suite import load_null_suite
     from ._oos_scores import _clean, _git
+    ap = argparse.ArgumentParser(description="null-suite controls (not registered)")
+    ap.add_argument("--band-hz", type=float, default=None, help="diagnose band_hz (exploratory)")
+    ap.add_argument("--n", type=int, default=20)
+    ap.add_argument("--conditions", default="exact_ideal,perturbed_ideal,exact_chain")
+    a = ap.parse_args(argv)
     suite = load_null_suite()
-    rows = run_controls(suite, range(20), CONDITIONS[:3], log=print)
+    conds = [c for c in CONDITIONS if c[0] in a.conditions.split(",")]
+    rows = run_controls(suite, range(a.n), conds, band_hz=a.band_hz, log=print)
     out = {"what": "controls (not registered; run after the registered result)",
            "evidence": "method_check", "criterion_fixed": "after_result",
-           "commit": _git("rev-parse", "HEAD"), "indices": list(range(20)), "rows": _clean(rows)}
+           "commit": _git("rev-parse", "HEAD"), "indices": list(range(a.n)), "band_hz": a.band_hz, "rows": _clean(rows)}
     from pathlib import Path
-    atomic_write_text(Path(resolve(SCORE_DIR)) / "controls_v1.json", json.dumps(out, indent=1))
+    name = "controls_v1.json" if a.band_hz is None else f"controls_band{a.band_hz:g}Hz_v1.json"
+    atomic_write_text(Path(resolve(SCORE_DIR)) / name, json.dumps(out, indent=1))
     return 0
 
 
