@@ -121,3 +121,28 @@ def _main(argv=None) -> int:
 if __name__ == "__main__":
     import sys
     sys.exit(_main())
+
+
+def kernel_output_rate_difference(suite, rate_a_hz=20000.0, rate_b_hz=40000.0, n_cycles=4,
+                                  bands_hz=((0, 500), (500, 2000), (2000, 5000), (5000, 8000))):
+    """Relative difference of the base model's settled channel simulated at two output rates.
+
+    The compiled kernel picks its step and output block from the output rate, so the same
+    model gives slightly different signals at different rates; the diagnoser predicts at its
+    own rate. Returns ``{"rms": rel, "bands": {(lo, hi): rel}}`` with ``rel`` =
+    ``||Y_a - Y_b|| / ||Y_a||`` over the band (rate b resampled to rate a by taking every
+    ``rate_b/rate_a``-th sample; ``rate_b`` must be an integer multiple of ``rate_a``).
+    """
+    from machdyn.bench._oos_truth import _fd_signal
+    from ._null_suite import _paper1
+    step = int(round(rate_b_hz / rate_a_hz))
+    base = _paper1(suite)
+    a = _fd_signal(base, suite, n_cycles, rate_a_hz)
+    b = _fd_signal(base, suite, n_cycles * 2, rate_b_hz)[::step][:a.size]
+    A, B = np.fft.rfft(a), np.fft.rfft(b)
+    fr = np.fft.rfftfreq(a.size, 1.0 / rate_a_hz)
+    out = {"rms": float(np.sqrt(np.mean((a - b) ** 2) / np.mean(a ** 2))), "bands": {}}
+    for lo, hi in bands_hz:
+        m = (fr >= lo) & (fr < hi)
+        out["bands"][(lo, hi)] = float(np.sqrt(np.sum(np.abs(A[m] - B[m]) ** 2) / np.sum(np.abs(A[m]) ** 2)))
+    return out
