@@ -9,6 +9,6 @@ parameters:            # injected by papermill
   suite_file: params/suites/diagnose_nulls_paper1.yaml
   null_score_file: data/synthetic/nulls_paper1/scores/nulls_v1.json
   base_off_score_file: data/synthetic/nulls_paper1/scores/base_off_v1.json
-  controls_file: data/synthetic/nulls_paper1/scores/controls_v1.json
+  controls_files: [data/synthetic/nulls_paper1/scores/controls_v1.json, data/synthetic/nulls_paper1/scores/controls_band3000Hz_v1.json, data/synthetic/nulls_paper1/scores/controls_band500Hz_v1.json]
   n_live_fast: 2
   n_live_full: 20
