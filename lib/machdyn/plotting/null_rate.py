@@ -72,12 +72,13 @@ def plot_rate_vs_perturbation(names, sizes, flags, *, size_unit="% of value", n_
 
 def plot_outcome_table(header, rows, *, title="", synthetic=True):
     """A table of cases and outcomes (strings) as a figure."""
-    fig, ax = new_figure(figsize=(11, 0.45 * (len(rows) + 2) + 0.6))
+    fig, ax = new_figure(figsize=(11, 0.3 * (len(rows) + 1) + 0.5))
     ax.axis("off")
     tab = ax.table(cellText=[[str(c) for c in r] for r in rows], colLabels=list(header),
                    loc="center", cellLoc="left")
     tab.auto_set_font_size(False)
     tab.set_fontsize(7)
     tab.auto_set_column_width(list(range(len(header))))
-    ax.set_title(f"{title} {SYNTHETIC_TAG}" if synthetic else title, fontsize=10)
+    tab.scale(1.0, 1.2)
+    fig.suptitle(f"{title} {SYNTHETIC_TAG}" if synthetic else title, fontsize=10)
     return fig
