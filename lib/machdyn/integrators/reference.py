@@ -37,6 +37,9 @@ _ENDPOINT = endpoint_state.py_func
 _MAX_HAIRS = 64
 #: friction switches in a row at one instant before the integration gives up (chattering)
 _MAX_STALLED_SWITCHES = 50
+#: friction switches over the whole run before the integration gives up (chattering that
+#: advances by hair steps, which the stalled-switch guard does not see)
+_MAX_SWITCHES = 100_000
 
 
 def _event_root(original, event, sol, t_old, t):
@@ -382,8 +385,8 @@ def integrate_reference(cm, times_s, *, method="LSODA", rtol=1e-9, atol=None, ma
             # onset): step a hair past it in the old mode and decide again there
             t0 = _nudge(t_sw)
             y = _advance(y, t_sw, t0, md)
-        if n_switch > 100000:
-            raise RuntimeError("more than 100000 friction switches: chattering")
+        if n_switch > _MAX_SWITCHES:
+            raise RuntimeError(f"more than {_MAX_SWITCHES} friction switches: chattering")
     n_t = times.size
     n_el, n_in = sys.n_el, sys.n_in
     out = {k: np.zeros((n_t, n)) for k in ("positions", "velocities", "accelerations")}
