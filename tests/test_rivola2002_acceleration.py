@@ -63,3 +63,23 @@ def test_closure_events_on_a_known_record():
     assert ev.bounces[1][1] == pytest.approx(294.0, abs=0.2)
     assert ev.final_closure_deg == pytest.approx(294.0, abs=0.3)
     assert ev.max_separation_m == pytest.approx(2e-4, rel=1e-3)
+
+
+def test_closure_events_off_seat_angle_and_closed_at_end():
+    from machdyn.studies import closure_events
+    period = 0.01
+    ev = closure_events(_FakeRun(period), period, revolution=0)
+    # the two bounces 270-280 and 290-294 deg, nothing else off the seat after 260 deg
+    assert ev.off_seat_deg == pytest.approx(14.0, abs=0.3)
+    assert ev.closed_at_end
+    # a valve that lifts off at 300 deg and floats up to the end of the revolution (the broken
+    # return spring of Fig. 13): never closed for good, off the seat from 300 to 460 deg
+    run = _FakeRun(period)
+    t_deg = run.time_s / period * 360.0
+    float_ = (t_deg >= 300.0) & (t_deg < 460.0)
+    run._x = np.where(float_, 2e-5, run._x)
+    run._closed = np.where(float_, 0.0, run._closed)
+    ev = closure_events(run, period, revolution=0)
+    assert not ev.closed_at_end
+    assert ev.off_seat_deg == pytest.approx(14.0 + 160.0, abs=0.5)
+    assert ev.final_closure_deg == pytest.approx(460.0, abs=0.3)   # the window's end: a bound

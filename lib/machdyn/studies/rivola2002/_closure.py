@@ -30,12 +30,21 @@ class ClosureEvents:
         (lift-off, re-contact) angles of each separation between the two [deg].
     max_separation_m : float
         Largest head lift between the first impact and the final closure [m].
+    closed_at_end : bool
+        The seat is closed at the end of the analysed revolution (``start_deg + 360``). False:
+        the valve was never closed for good; ``final_closure_deg`` is then the last sample
+        and only a lower bound of the closure, bounded by the window.
+    off_seat_deg : float
+        Camshaft angle the head spends off its seat between the first impact and the end of
+        the analysed revolution [deg] (the sum of the bounces' durations and of a final float).
     """
 
     first_impact_deg: float
     final_closure_deg: float
     bounces: list
     max_separation_m: float
+    closed_at_end: bool = True
+    off_seat_deg: float = 0.0
 
 
 def closure_events(result, period_s: float, *, seat: str = "seat", head: str = "x5",
@@ -57,7 +66,9 @@ def closure_events(result, period_s: float, *, seat: str = "seat", head: str = "
     start_deg : float
         Angle where the analysed revolution starts (default 100 deg, in the dwell before the
         opening ramp, so a valve that floats off its seat in the dwell is followed up to the
-        next opening); angles are returned in [start_deg, start_deg + 360).
+        next opening); angles are returned in [start_deg, start_deg + 360). Give the lift
+        law's ``opening_ramp_start`` to end the revolution where the cam begins the next
+        opening: a valve not closed by then is never closed for good (``closed_at_end``).
     """
     t = np.asarray(result.time_s, float)
     t_start = float(start_deg) / 360.0 * period_s
@@ -101,4 +112,6 @@ def closure_events(result, period_s: float, *, seat: str = "seat", head: str = "
     if i_final is None:
         i_final = ang.size - 1
     sep = float(np.max(x[i0:i_final + 1])) if i_final > i0 else 0.0
-    return ClosureEvents(float(ang[i0]), float(ang[i_final]), bounces, max(sep, 0.0))
+    off_seat = float(np.count_nonzero(~closed[i0:])) * step
+    return ClosureEvents(float(ang[i0]), float(ang[i_final]), bounces, max(sep, 0.0),
+                         bool(closed[-1]), off_seat)
