@@ -15,6 +15,7 @@ import time
 import numpy as np
 
 from machdyn.errors import MachdynInputError
+from machdyn.studies._diagnosis_scoring import failed_score, null_score, score_diagnosis
 
 __all__ = ["GEAR_SUITE_FILE", "GEAR_EFFECTS", "load_gear_suite", "gear_truth", "build_gear_case",
            "gear_confusion", "gear_suite_rows",
@@ -152,7 +153,6 @@ def run_gear_case(suite: dict, case: dict, *, jobs: int = 1, seed: int = 0, **di
     """Diagnose one registered case with the full vocabulary; a
     :class:`machdyn.diagnose._suite.CaseScore`."""
     from machdyn.diagnose import diagnose
-    from machdyn.diagnose._suite import CaseScore
     t0 = time.perf_counter()
     base, rec, info = build_gear_case(suite, case)
     place = dict(case.get("place", {}))
@@ -162,30 +162,9 @@ def run_gear_case(suite: dict, case: dict, *, jobs: int = 1, seed: int = 0, **di
                        false_alarm_rate=float(suite.get("false_alarm_rate", 0.01)),
                        band_hz=suite.get("band_hz"), **diagnose_kwargs)
     except Exception as exc:  # noqa: BLE001 - an honest failed row
-        return CaseScore(*args, "failed", None, None, False, False, float("nan"), float("nan"),
-                         float("nan"), False, time.perf_counter() - t0,
-                         error=f"{type(exc).__name__}: {exc}", info=info)
-    best = res.best
-    ranked = res.steps[0].decision.ranked if res.steps else []
-    runner = next((f for f in ranked if best is None or f.label != best.label), None)
-    seq = [f"{s['effect']}@{s['where']['label']}" for s in (res.report.get("sequence") or [])]
-    info["nrmse_before"] = float(res.alignment.nrmse)
-    if best is None:
-        top = ranked[0] if ranked else None
-        return CaseScore(*args, res.verdict, None if top is None else f"({top.effect})",
-                         None if top is None else top.where.label, False, False,
-                         float("nan") if top is None else top.heldout_nrmse_before,
-                         float("nan") if top is None else top.heldout_nrmse_after,
-                         float("nan"), False, time.perf_counter() - t0,
-                         runner_up=None if runner is None else runner.label, info=info)
-    before, after = float(best.heldout_nrmse_before), float(best.heldout_nrmse_after)
-    imp = 1.0 - after / before
-    params = {k: (v["value"], v["std"], v["unit"]) for k, v in best.params.items()}
-    ok = best.effect == case["expect"]
-    return CaseScore(*args, res.verdict, best.effect, best.where.label, ok,
-                     ok and _gear_place_ok(best, place), before, after, imp, imp >= 0.5,
-                     time.perf_counter() - t0, params, None if runner is None else runner.label,
-                     seq, info=info)
+        return failed_score(args, exc, info, t0)
+    return score_diagnosis(res, args=args, expect=case["expect"],
+                           place_ok=lambda fit: _gear_place_ok(fit, place), info=info, t0=t0)
 
 
 def gear_null_recording(suite: dict, seed: int):
@@ -200,24 +179,18 @@ def run_gear_nulls(suite: dict, seeds=None, *, jobs: int = 1, confidence: float 
                    **diagnose_kwargs):
     """Diagnose the null recordings; a :class:`machdyn.diagnose._suite.NullScore`."""
     from machdyn.diagnose import diagnose
-    from machdyn.diagnose._calibration import clopper_pearson, max_consistent_false_alarms
-    from machdyn.diagnose._suite import NullScore
     t0 = time.perf_counter()
     seeds = [int(s) for s in (suite["nulls"]["seeds"] if seeds is None else seeds)]
     alpha = float(suite.get("false_alarm_rate", 0.01))
-    located = named = 0
+    located = 0
     verdicts = []
     for s in seeds:
         res = diagnose(suite["base"], gear_null_recording(suite, s), jobs=jobs, seed=s,
                        false_alarm_rate=alpha, progress=False, figures=False,
                        band_hz=suite.get("band_hz"), **diagnose_kwargs)
         located += int(res.mismatch.significant)
-        named += int(res.verdict in ("missing_physics", "ambiguous"))
         verdicts.append(res.verdict)
-    n = len(seeds)
-    return NullScore(n, alpha, located, named, clopper_pearson(named, n, confidence),
-                     max_consistent_false_alarms(n, alpha, confidence),
-                     time.perf_counter() - t0, verdicts)
+    return null_score(verdicts, located, alpha, t0, confidence)
 
 
 def run_gear_suite(suite: dict | None = None, *, case_ids=None, null_seeds=None, jobs: int = 1,

@@ -22,6 +22,8 @@ Paper-specific code only (no element physics; the model itself is the file
   increased backlashes (:func:`contact_force_cycle`);
 - :mod:`._constant_stiffness`: Fig. 9, the constant-rocker-stiffness variant
   (:func:`with_constant_rocker_stiffness`) and the oscillation period of a phase;
+- :mod:`._diagnosis`: the paper's own diagnosis and the concealed what-ifs
+  (:func:`run_rivola2002_suite`, registered in ``params/suites/diagnose_rivola2002.yaml``);
 - :mod:`._wavelet_map`: Fig. 8, the dynamic part of the valve acceleration, model and bench
   (:func:`dynamic_valve_acceleration`) for the wavelet maps.
 
@@ -29,9 +31,10 @@ Every name is re-exported by :mod:`machdyn.studies` too.
 """
 
 from machdyn.studies.rivola2002 import (_acceleration, _bench, _closure, _constant_stiffness,
-                                        _drive, _driveline, _forces, _model, _params,
+                                        _diagnosis, _drive, _driveline, _forces, _model, _params,
                                         _wavelet_map)
 from machdyn.studies.rivola2002._wavelet_map import *  # noqa: F401,F403
+from machdyn.studies.rivola2002._diagnosis import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._constant_stiffness import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._forces import *  # noqa: F401,F403
 from machdyn.studies.rivola2002._closure import *  # noqa: F401,F403
@@ -45,4 +48,4 @@ from machdyn.studies.rivola2002._params import *  # noqa: F401,F403
 __all__ = [*_params.__all__, *_model.__all__, *_drive.__all__, *_bench.__all__,
            *_acceleration.__all__, *_driveline.__all__, *_closure.__all__,
            *_forces.__all__, *_constant_stiffness.__all__,
-           *_wavelet_map.__all__]
+           *_wavelet_map.__all__, *_diagnosis.__all__]
