@@ -342,3 +342,64 @@ def test_gap_contact_compressive_only_from_a_file(tmp_path):
     with pytest.raises(MachdynInputError) as exc:
         load_model(tmp_path / "bad.yaml")
     assert "compressive_only" in str(exc.value) and "bad.yaml" in str(exc.value)
+
+
+def test_gap_contact_tension_limit_holds_the_pull_at_the_limit():
+    """gap_contact with ``tension_limit`` T (an oil film that holds tension up to cavitation):
+    on the separating mass the damper pulls at most T. Against an independent integration of
+    the clipped Kelvin-Voigt law (solve_ivp, F = max(k d + c d', -T) while d > 0), the exit
+    velocity; the force never pulls harder than T; T = 0 is compressive_only; the energy
+    balance closes (the clipped power is dissipated)."""
+    from scipy.integrate import solve_ivp
+    m, k, v0, q = 0.1, 1.0e6, 1.0, 1e-4
+    c = q * k
+    tension = 30.0                                     # N, < the free pull c v0 ~ 100 N
+
+    def model(params):
+        p = {"side": -1.0, "clearance": 0.0, "stiffness": k, "damping_q": q, **params}
+        return Model("gap_drop", (Dof("x", "translational", m, 1e-4, -v0),),
+                     elements=(Element("seat", "gap_contact", "ground", "x", p),))
+
+    def rhs(t, y):                                     # y = (d, d'), d = penetration = -x
+        f_out = max(k * y[0] + c * y[1], -tension)     # on the mass, outwards (+x)
+        return [y[1], -f_out / m]
+
+    def leaves(t, y):
+        return y[0]
+    leaves.terminal, leaves.direction = True, -1
+    # contact starts at x = 0 moving down at v0 (the FD run starts 0.1 mm above: free flight)
+    ref = solve_ivp(rhs, (0.0, 1e-2), [0.0, v0], events=leaves, rtol=1e-11, atol=1e-14,
+                    max_step=1e-6)
+    v_exit = -ref.y_events[0][0][1]                    # upward velocity on leaving, m/s
+    limited = simulate(model({"tension_limit": tension}), 1.6e-3, dt_s=1e-7)
+    assert limited.coordinate("x", "velocity")[-1] == pytest.approx(v_exit, rel=2e-3)
+    assert limited.force("seat").min() >= -tension * (1 + 1e-9)
+    assert limited.force("seat").min() < -0.99 * tension     # it did pull, up to the limit
+    v_after = limited.coordinate("x", "velocity")[-1]
+    assert abs(limited.energy_residual()[-1]) < 1e-4 * 0.5 * m * v0 ** 2
+    assert limited.energy["dissipated"][-1] == pytest.approx(0.5 * m * (v0 ** 2 - v_after ** 2),
+                                                             rel=1e-3)
+    # between the two ends: no pull (compressive_only) leaves fastest, the free damper slowest
+    v_free = simulate(model({}), 1.6e-3, dt_s=1e-7).coordinate("x", "velocity")[-1]
+    v_none = simulate(model({"compressive_only": True}), 1.6e-3, dt_s=1e-7).coordinate(
+        "x", "velocity")[-1]
+    assert v_free < v_after < v_none
+    v_zero = simulate(model({"tension_limit": 0.0}), 1.6e-3, dt_s=1e-7).coordinate(
+        "x", "velocity")[-1]
+    assert v_zero == pytest.approx(v_none, rel=1e-12)
+
+
+def test_gap_contact_tension_limit_from_a_file(tmp_path):
+    base = ("model: g\ndofs:\n  - {id: x, mass: {value: 0.1, unit: kg}}\nelements:\n"
+            "  - id: seat\n    type: gap_contact\n    between: [ground, x]\n    side: negative\n"
+            "    stiffness: {value: 1.0e6, unit: N/m}\n")
+    (tmp_path / "ok.yaml").write_text(base + "    tension_limit: {value: 0.03, unit: kN}\n")
+    assert load_model(tmp_path / "ok.yaml").element("seat").params["tension_limit"] == \
+        pytest.approx(30.0)
+    for bad, what in (("    tension_limit: {value: -1, unit: N}\n", ">= 0"),
+                      ("    tension_limit: {value: 1, unit: N}\n    compressive_only: true\n",
+                       "exclude")):
+        (tmp_path / "bad.yaml").write_text(base + bad)
+        with pytest.raises(MachdynInputError) as exc:
+            load_model(tmp_path / "bad.yaml")
+        assert what in str(exc.value) and "tension_limit" in str(exc.value)

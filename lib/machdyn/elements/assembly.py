@@ -354,12 +354,13 @@ def element_force(e, typ, a_kind, b_kind, k_kind, hertz, squeeze, w, v, xin, vin
             c = q * kt if q > 0.0 else el_fp[e, B.FP_C]
             f = -sgn * fm - c * du
             energy += en
-            if el_fp[e, B.FP_NO_PULL] > 0.0 and sgn * f > 0.0:
-                # compressive only: a fast separation would make the damper pull; the force
-                # is clipped at 0 and the elastic power the contact gives up is dissipated
-                # (-f du - d(en)/dt = -sgn fm du >= 0 here, since sgn du < -fm / c < 0)
-                f = 0.0
-                p_diss += -sgn * fm * du
+            if el_fp[e, B.FP_NO_PULL] > 0.0 and sgn * f > el_fp[e, B.FP_PULL_LIMIT]:
+                # limited pull: a fast separation would make the damper pull harder than the
+                # limit T (0: compressive only; > 0: an oil film that cavitates); the force is
+                # clipped at the pull T and the power the contact gives up is dissipated
+                # (-f du - d(en)/dt = -sgn (T + fm) du >= 0 here, since sgn du < 0)
+                f = sgn * el_fp[e, B.FP_PULL_LIMIT]
+                p_diss += -sgn * (el_fp[e, B.FP_PULL_LIMIT] + fm) * du
             else:
                 p_diss += damper_power(du, c)
             state[e] = sgn

@@ -109,9 +109,11 @@ FP_STATIC_RATIO = 22  #: friction (Stribeck): static over kinetic level r = Fs/F
 FP_STRIBECK_V = 23    #: friction (Stribeck): Stribeck velocity v_s [m/s] (shared with k3)
                       #: friction's viscous coefficient c_v [N s/m] is FP_C
 FP_STAB = 24        #: stability scale: impact penetration / spring deflection of the tangent [m]
-FP_NO_PULL = 25     #: gap contact: 1 = compressive only (the contact force is clipped at 0,
-                    #: the damper cannot pull on a fast separation), 0 = F = -k pen - c du
-N_FLOAT = 26
+FP_NO_PULL = 25     #: gap contact: 1 = the pull is limited (the contact force is clipped at the
+                    #: tension FP_PULL_LIMIT on a fast separation), 0 = F = -k pen - c du
+FP_PULL_LIMIT = 26  #: gap contact with FP_NO_PULL: the largest pull [N] (0: compressive only;
+                    #: > 0: a lubricated joint's oil film holds tension up to cavitation)
+N_FLOAT = 27
 
 # --- int parameter columns (el_ip) ---------------------------------------------------
 IP_K_TABLE = 0       #: table id of k(s) or -1

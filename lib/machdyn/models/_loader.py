@@ -33,7 +33,7 @@ _ELEMENT_KEYS = {
     "spring_damper": ("stiffness", "damping", "damping_q", "offset", "preload",
                       "implicit_damping"),
     "gap_contact": ("clearance_total", "stiffness", "damping", "damping_q", "hertz",
-                    "squeeze_film", "side", "clearance", "compressive_only"),
+                    "squeeze_film", "side", "clearance", "compressive_only", "tension_limit"),
     "coulomb_friction": ("mu", "seal_force", "normal_force", "normal_from", "normal_ratio",
                          "stribeck"),
     "external_force": ("law",),
@@ -420,6 +420,16 @@ def _element(ctx, node, i, parts, all_ids):
                               f"{node['compressive_only']!r}", f"{f}.compressive_only",
                               "write compressive_only: true (the contact cannot pull) or false")
             p["compressive_only"] = bool(node["compressive_only"])
+        if node.get("tension_limit") is not None:
+            if p.get("compressive_only"):
+                raise ctx.err("compressive_only and tension_limit exclude each other",
+                              f"{f}.tension_limit", "compressive_only: true is tension_limit 0; "
+                              "give one of them")
+            p["tension_limit"] = _quantity(ctx, node["tension_limit"], _FORCE_DIM[kind],
+                                           f"{f}.tension_limit")
+            if not p["tension_limit"] >= 0.0:
+                raise ctx.err(f"tension_limit must be >= 0, got {p['tension_limit']!r}",
+                              f"{f}.tension_limit", "the largest pull of the contact, N (>= 0)")
         hz = node.get("hertz")
         if hz is not None:
             fh = f"{f}.hertz"

@@ -36,7 +36,8 @@ ELEMENT_PARAMS = {
                       "offset": False, "preload": False, "implicit_damping": False},
     "gap_contact": {"clearance_total": False, "stiffness": True, "damping": False,
                     "damping_q": False, "hertz": False, "squeeze_film": False,
-                    "side": False, "clearance": False, "compressive_only": False},
+                    "side": False, "clearance": False, "compressive_only": False,
+                    "tension_limit": False},
     "coulomb_friction": {"mu": True, "seal_force": False, "normal_force": False,
                          "normal_from": False, "normal_ratio": False, "stribeck": False},
     "external_force": {"law": True},
@@ -789,7 +790,9 @@ class CompiledModel:
                     fp[e, B.FP_GAP] = float(p.get("clearance") or 0.0)
                 else:
                     fp[e, B.FP_GAP] = float(p["clearance_total"])
-                fp[e, B.FP_NO_PULL] = 1.0 if p.get("compressive_only") else 0.0
+                limited = bool(p.get("compressive_only")) or p.get("tension_limit") is not None
+                fp[e, B.FP_NO_PULL] = 1.0 if limited else 0.0
+                fp[e, B.FP_PULL_LIMIT] = float(p.get("tension_limit") or 0.0)
                 hz = p.get("hertz")
                 if hz is not None:
                     if hz["law"] in ("point", "power"):
