@@ -89,3 +89,15 @@ def test_base_heldout_nrmse_is_the_odd_cycles_nrmse():
     al = align_to_cycle(s + e, s, fs, speed_hz=f, estimate_offset=False)
     expect = np.sqrt(np.mean(e ** 2) / np.mean((s + e) ** 2))
     assert base_heldout_nrmse(al) == pytest.approx(expect, rel=1e-3)
+
+
+def test_phase_energy_share_of_a_localised_residual():
+    from machdyn.studies import phase_energy_share
+    ang = np.arange(0.0, 360.0, 0.5)
+    res = np.where((ang >= 170) & (ang < 200), 1.0, 0.0) + np.where((ang >= 300) & (ang < 310), 1.0, 0.0)
+    al = SimpleNamespace(angle_deg=ang, residual_tsa=res)
+    e, a = phase_energy_share(al, [[161.0, 246.0], [256.0, 272.0]])
+    assert e == pytest.approx(30.0 / 40.0) and a == pytest.approx(101.0 / 360.0)
+    e, _ = phase_energy_share(SimpleNamespace(angle_deg=ang, residual_tsa=np.ones_like(ang)),
+                              [[161.0, 246.0]])
+    assert e == pytest.approx(85.0 / 360.0)

@@ -44,6 +44,9 @@ rivola2002_fig09_constant_stiffness: {rel: 0.02, abs: 1.0e-6}
 # Fig. 8: impact angles and phase resonances read from the wavelet maps (model and bench)
 rivola2002_fig08_wavelet: {rel: 0.02, abs: 1.0e-6}
 rivola2002_fig13_broken_spring: {rel: 0.02, abs: 1.0e-6}
+# the paper-2 diagnosis, fast mode: the locate step only on the bench recording (seeded): the
+# located-window count, exact up to round-off of the 12-dof runs
+rivola2002_diagnosis: {rel: 1.0e-6, abs: 1.0e-6}
 # Figs. 10, 12: contact-force shares and peak rises of the 12-dof model (impacts)
 rivola2002_fig10_contact_force: {rel: 0.02, abs: 1.0e-6}
 rivola2002_fig12_increased_backlash: {rel: 0.05, abs: 0.05}

@@ -28,7 +28,7 @@ from machdyn.errors import MachdynInputError
 from machdyn.studies._diagnosis_scoring import failed_score, null_score, score_diagnosis
 
 __all__ = ["RIVOLA2002_SUITE_FILE", "load_rivola2002_suite", "rivola2002_case_models",
-           "build_rivola2002_case", "rivola2002_null_recording", "windows_in_phases", "base_heldout_nrmse",
+           "build_rivola2002_case", "rivola2002_null_recording", "windows_in_phases", "phase_energy_share", "base_heldout_nrmse",
            "run_rivola2002_case", "run_rivola2002_nulls", "run_rivola2002_suite"]
 
 RIVOLA2002_SUITE_FILE = "params/suites/diagnose_rivola2002.yaml"
@@ -199,6 +199,31 @@ def base_heldout_nrmse(alignment) -> float:
                        band_limit(alignment.simulated_tsa, d.max_order)))
 
 
+def phase_energy_share(alignment, phases_deg) -> tuple[float, float]:
+    """Where the residual lies: the share of the residual TSA's energy inside the phases and
+    the phases' share of the cycle (equal: no localisation; a window covering the whole
+    cycle says nothing on its own).
+
+    Parameters
+    ----------
+    alignment : CycleAlignment
+    phases_deg : list of (float, float)
+        Cam-angle intervals [deg].
+
+    Returns
+    -------
+    (float, float)
+        (energy share, angle share), both in [0, 1].
+    """
+    ang = np.asarray(alignment.angle_deg, float) % 360.0
+    r2 = np.asarray(alignment.residual_tsa, float) ** 2
+    inside = np.zeros(ang.size, bool)
+    for a, b in phases_deg:
+        inside |= (ang >= float(a) % 360.0) & (ang < float(b) % 360.0) if float(b) - float(a) < 360 \
+            else np.ones(ang.size, bool)
+    return float(r2[inside].sum() / r2.sum()), float(inside.mean())
+
+
 def _place_ok(fit, place: dict) -> bool:
     allowed = place.get("element")
     if allowed is None:
@@ -238,6 +263,8 @@ def run_rivola2002_case(suite: dict, case: dict, *, jobs: int = 1, **diagnose_kw
     info["base_heldout_nrmse"] = base_heldout_nrmse(res.alignment)
     if "phases_deg" in case:
         info["in_paper_phases"] = windows_in_phases(info["windows_deg"], case["phases_deg"])
+        info["phase_energy_share"], info["phase_angle_share"] = phase_energy_share(
+            res.alignment, case["phases_deg"])
     return score_diagnosis(res, args=args, expect=case["expect"],
                            place_ok=lambda fit: _place_ok(fit, place), info=info, t0=t0), res
 
