@@ -234,7 +234,7 @@ def _place_ok(fit, place: dict) -> bool:
 
 def _place_text(place: dict) -> str:
     el = place.get("element")
-    return el if isinstance(el, str) else " | ".join(el or [])
+    return el if isinstance(el, str) else " or ".join(el or [])
 
 
 def run_rivola2002_case(suite: dict, case: dict, *, jobs: int = 1, **diagnose_kwargs):
