@@ -34,7 +34,7 @@ reproduce: $(STAMP)
 # against the committed snapshot (tests/snapshots/; change it only with `make snapshot`).
 test: $(STAMP)
 	rm -rf build/nbval
-	MPLBACKEND=Agg $(PY) -m pytest -q -n $(JOBS) --dist loadfile -m "not slow and not snapshot" tests
+	MPLBACKEND=Agg $(PY) -m pytest -q -n $(JOBS) --dist loadfile --durations=25 -m "not slow and not snapshot" tests
 	MPLBACKEND=Agg $(PY) -m pytest -q -n $(JOBS) --dist loadfile --nbval-lax -p no:cacheprovider notebooks
 	MPLBACKEND=Agg $(PY) -m pytest -q -p no:cacheprovider -m snapshot tests/test_fast_snapshot.py
 
