@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import time
 
-__all__ = ["score_diagnosis", "failed_score", "null_score"]
+__all__ = ["score_diagnosis", "failed_score", "null_score", "run_suite"]
 
 
 def failed_score(args: tuple, exc: BaseException, info: dict, t0: float):
@@ -108,3 +108,51 @@ def null_score(verdicts: list, located: int, alpha: float, t0: float, confidence
     return NullScore(n, alpha, int(located), int(named), clopper_pearson(named, n, confidence),
                      max_consistent_false_alarms(n, alpha, confidence),
                      time.perf_counter() - t0, list(verdicts))
+
+
+def run_suite(suite: dict, run_case, run_nulls, *, case_ids=None, null_seeds=None, log=None,
+              detail=None):
+    """Run a registered suite's cases (default all) and its nulls, logging a line per case.
+
+    Parameters
+    ----------
+    suite : dict
+        The loaded suite (``cases``, ``false_alarm_rate``).
+    run_case : callable
+        ``run_case(case) -> (CaseScore, result)``: one case, scored.
+    run_nulls : callable
+        ``run_nulls(null_seeds) -> NullScore``.
+    case_ids : list of str, optional
+        Cases to run (default all).
+    null_seeds : list of int, optional
+        None: the registered seeds; an empty list: no nulls.
+    log : callable, optional
+        ``log(str)``: one line per case and one for the nulls.
+    detail : callable, optional
+        ``detail(score) -> str``: text added to a case's log line.
+
+    Returns
+    -------
+    (SuiteTable, dict)
+        The score table and ``{case id: result}``.
+    """
+    from machdyn.diagnose._suite import SuiteTable
+    t0 = time.perf_counter()
+    scores, results = [], {}
+    for c in suite["cases"]:
+        if case_ids is not None and c["id"] not in case_ids:
+            continue
+        sc, res = run_case(c)
+        scores.append(sc)
+        results[c["id"]] = res
+        if log:
+            log(f"{sc.name}: {'PASS' if sc.passed else 'FAIL'} {sc.verdict} {sc.named_effect}@"
+                f"{sc.named_place} held-out NRMSE {sc.heldout_nrmse_before:.3f} -> "
+                f"{sc.heldout_nrmse_after:.3f}{detail(sc) if detail else ''} ({sc.runtime_s:.0f} s)"
+                f"{' ' + sc.error if sc.error else ''}")
+    nulls = run_nulls(null_seeds) if null_seeds is None or len(null_seeds) else None
+    if log and nulls is not None:
+        log(f"nulls: {nulls.named}/{nulls.n} named, {nulls.located}/{nulls.n} located, "
+            f"verdicts {nulls.verdicts} ({nulls.runtime_s:.0f} s)")
+    return SuiteTable(scores, nulls, float(suite.get("false_alarm_rate", 0.01)),
+                      time.perf_counter() - t0), results

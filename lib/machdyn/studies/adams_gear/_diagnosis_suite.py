@@ -196,27 +196,12 @@ def run_gear_nulls(suite: dict, seeds=None, *, jobs: int = 1, confidence: float 
 def run_gear_suite(suite: dict | None = None, *, case_ids=None, null_seeds=None, jobs: int = 1,
                    log=None, **diagnose_kwargs):
     """Run registered cases (default all) and nulls; a :class:`machdyn.diagnose._suite.SuiteTable`."""
-    from machdyn.diagnose._suite import SuiteTable
+    from machdyn.studies._diagnosis_scoring import run_suite
     suite = load_gear_suite() if suite is None else suite
-    t0 = time.perf_counter()
-    scores = []
-    for c in suite["cases"]:
-        if case_ids is not None and c["id"] not in case_ids:
-            continue
-        sc = run_gear_case(suite, c, jobs=jobs, **diagnose_kwargs)
-        scores.append(sc)
-        if log:
-            log(f"{sc.name}: {'PASS' if sc.passed else 'FAIL'} {sc.verdict} {sc.named_effect}@"
-                f"{sc.named_place} held-out NRMSE {sc.heldout_nrmse_before:.3f} -> "
-                f"{sc.heldout_nrmse_after:.3f} ({sc.runtime_s:.0f} s)"
-                f"{' ' + sc.error if sc.error else ''}")
-    nulls = run_gear_nulls(suite, null_seeds, jobs=jobs, **diagnose_kwargs) \
-        if null_seeds is None or len(null_seeds) else None
-    if log and nulls is not None:
-        log(f"nulls: {nulls.named}/{nulls.n} named, {nulls.located}/{nulls.n} located "
-            f"({nulls.runtime_s:.0f} s)")
-    return SuiteTable(scores, nulls, float(suite.get("false_alarm_rate", 0.01)),
-                      time.perf_counter() - t0)
+    table, _ = run_suite(suite, lambda c: (run_gear_case(suite, c, jobs=jobs, **diagnose_kwargs), None),
+                         lambda seeds: run_gear_nulls(suite, seeds, jobs=jobs, **diagnose_kwargs),
+                         case_ids=case_ids, null_seeds=null_seeds, log=log)
+    return table
 
 
 GEAR_EFFECTS = ("mesh_stiffness_variation", "tooth_damage", "misalignment", "eccentricity")

@@ -294,25 +294,10 @@ def run_rivola2002_suite(suite: dict | None = None, *, case_ids=None, null_seeds
     (SuiteTable, dict)
         The score table and ``{case id: DiagnosisResult}``.
     """
-    from machdyn.diagnose._suite import SuiteTable
+    from machdyn.studies._diagnosis_scoring import run_suite
     suite = load_rivola2002_suite() if suite is None else suite
-    t0 = time.perf_counter()
-    scores, results = [], {}
-    for c in suite["cases"]:
-        if case_ids is not None and c["id"] not in case_ids:
-            continue
-        sc, res = run_rivola2002_case(suite, c, jobs=jobs, **diagnose_kwargs)
-        scores.append(sc)
-        results[c["id"]] = res
-        if log:
-            log(f"{sc.name}: {'PASS' if sc.passed else 'FAIL'} {sc.verdict} {sc.named_effect}@"
-                f"{sc.named_place} held-out NRMSE {sc.heldout_nrmse_before:.3f} -> "
-                f"{sc.heldout_nrmse_after:.3f}; windows {sc.info.get('windows_deg')} "
-                f"({sc.runtime_s:.0f} s, diagnosis {sc.info.get('diagnosis_s', float('nan')):.0f} s)"
-                f"{' ' + sc.error if sc.error else ''}")
-    nulls = run_rivola2002_nulls(suite, null_seeds, jobs=jobs, **diagnose_kwargs) \
-        if null_seeds is None or len(null_seeds) else None
-    if log and nulls is not None:
-        log(f"nulls: {nulls.named}/{nulls.n} named, {nulls.located}/{nulls.n} located, "
-            f"verdicts {nulls.verdicts} ({nulls.runtime_s:.0f} s)")
-    return SuiteTable(scores, nulls, float(suite["false_alarm_rate"]), time.perf_counter() - t0), results
+    return run_suite(suite, lambda c: run_rivola2002_case(suite, c, jobs=jobs, **diagnose_kwargs),
+                     lambda seeds: run_rivola2002_nulls(suite, seeds, jobs=jobs, **diagnose_kwargs),
+                     case_ids=case_ids, null_seeds=null_seeds, log=log,
+                     detail=lambda sc: (f"; windows {sc.info.get('windows_deg')}, diagnosis "
+                                        f"{sc.info.get('diagnosis_s', float('nan')):.0f} s"))
