@@ -12,7 +12,44 @@ from __future__ import annotations
 
 import time
 
-__all__ = ["score_diagnosis", "failed_score", "null_score", "run_suite"]
+__all__ = ["score_diagnosis", "failed_score", "null_score", "run_suite", "suite_recording",
+           "recording_signal"]
+
+
+def suite_recording(suite: dict, model, noise_sigma: float, seed: int, *,
+                    simulation_rate_hz: float, source: str):
+    """The SYNTHETIC recording of a suite's channel (:func:`machdyn.diagnose.simulated_recording`).
+
+    Parameters
+    ----------
+    suite : dict
+        The suite file's content: ``channel`` (``dof``, ``quantity``), ``cycles``,
+        ``cycle_frequency_hz`` [Hz], ``fs_hz`` [Hz], ``settle_cycles``.
+    model : machdyn.models.Model
+        The truth (or base) model recorded.
+    noise_sigma : float
+        White measurement noise, standard deviation in the channel's unit.
+    seed : int
+        Seed of the noise draw.
+    simulation_rate_hz : float
+        Output rate of the simulation the recording is resampled from [Hz].
+    source : str
+        The recording's ``source`` text.
+    """
+    from machdyn.diagnose import simulated_recording
+    ch = suite["channel"]
+    return simulated_recording(model, channel_dof=ch["dof"], quantity=ch["quantity"],
+                               n_cycles=int(suite["cycles"]),
+                               cycle_frequency_hz=float(suite["cycle_frequency_hz"]),
+                               fs_hz=float(suite["fs_hz"]), noise_sigma=float(noise_sigma),
+                               seed=int(seed), settle_cycles=int(suite["settle_cycles"]),
+                               simulation_rate_hz=float(simulation_rate_hz), source=source)
+
+
+def recording_signal(rec):
+    """The samples of a suite recording's ``"signal"`` channel (float array)."""
+    import numpy as np
+    return np.asarray(rec.channels["signal"].data, float)
 
 
 def failed_score(args: tuple, exc: BaseException, info: dict, t0: float):

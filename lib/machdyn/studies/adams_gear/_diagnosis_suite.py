@@ -15,7 +15,8 @@ import time
 import numpy as np
 
 from machdyn.errors import MachdynInputError
-from machdyn.studies._diagnosis_scoring import failed_score, null_score, score_diagnosis
+from machdyn.studies._diagnosis_scoring import (failed_score, null_score, recording_signal,
+                                                score_diagnosis, suite_recording)
 
 __all__ = ["GEAR_SUITE_FILE", "GEAR_EFFECTS", "load_gear_suite", "gear_truth", "build_gear_case",
            "gear_confusion", "gear_suite_rows",
@@ -80,19 +81,9 @@ def gear_truth(base, spec: dict):
 
 
 def _record(suite, model, noise_sigma, seed):
-    from machdyn.diagnose import simulated_recording
-    ch = suite["channel"]
-    return simulated_recording(model, channel_dof=ch["dof"], quantity=ch["quantity"],
-                               n_cycles=int(suite["cycles"]),
-                               cycle_frequency_hz=float(suite["cycle_frequency_hz"]),
-                               fs_hz=float(suite["fs_hz"]), noise_sigma=float(noise_sigma),
-                               seed=int(seed), settle_cycles=int(suite["settle_cycles"]),
-                               simulation_rate_hz=float(suite["simulation_rate_hz"]),
-                               source="machdyn adams-gear diagnosis suite")
-
-
-def _signal(rec):
-    return np.asarray(rec.channels["signal"].data, float)
+    return suite_recording(suite, model, noise_sigma, seed,
+                           simulation_rate_hz=float(suite["simulation_rate_hz"]),
+                           source="machdyn adams-gear diagnosis suite")
 
 
 def _truth_params(spec: dict) -> dict:
@@ -113,7 +104,8 @@ def build_gear_case(suite: dict, case: dict):
     ``effect_rms`` (m/s), ``noise_sigma``, ``single_cycle_snr``, ``cycle_rms``."""
     base = suite["base"]
     truth = gear_truth(base, case["truth"])
-    clean_t, clean_b = _signal(_record(suite, truth, 0.0, 0)), _signal(_record(suite, base, 0.0, 0))
+    clean_t = recording_signal(_record(suite, truth, 0.0, 0))
+    clean_b = recording_signal(_record(suite, base, 0.0, 0))
     eff = float(np.sqrt(np.mean((clean_t - clean_b) ** 2)))
     if eff <= 0:
         raise MachdynInputError(f"case {case['id']}: the truth equals the base model",
@@ -171,7 +163,7 @@ def gear_null_recording(suite: dict, seed: int):
     """A SYNTHETIC null recording: the base model + white noise of
     ``noise_rms_relative_to_cycle_rms`` x the channel's cycle RMS."""
     base = suite["base"]
-    rms = float(np.std(_signal(_record(suite, base, 0.0, 0))))
+    rms = float(np.std(recording_signal(_record(suite, base, 0.0, 0))))
     return _record(suite, base, float(suite["nulls"]["noise_rms_relative_to_cycle_rms"]) * rms, seed)
 
 

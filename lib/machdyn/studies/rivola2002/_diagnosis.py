@@ -25,7 +25,8 @@ import time
 import numpy as np
 
 from machdyn.errors import MachdynInputError
-from machdyn.studies._diagnosis_scoring import failed_score, null_score, score_diagnosis
+from machdyn.studies._diagnosis_scoring import (failed_score, null_score, recording_signal,
+                                                score_diagnosis, suite_recording)
 
 __all__ = ["RIVOLA2002_SUITE_FILE", "load_rivola2002_suite", "rivola2002_case_models",
            "build_rivola2002_case", "rivola2002_null_recording", "windows_in_phases", "phase_energy_share", "base_heldout_nrmse",
@@ -90,19 +91,8 @@ def _predictor_rate(suite: dict) -> float:
 
 
 def _record(suite: dict, model, noise_sigma: float, seed: int):
-    from machdyn.diagnose import simulated_recording
-    ch = suite["channel"]
-    return simulated_recording(model, channel_dof=ch["dof"], quantity=ch["quantity"],
-                               n_cycles=int(suite["cycles"]),
-                               cycle_frequency_hz=float(suite["cycle_frequency_hz"]),
-                               fs_hz=float(suite["fs_hz"]), noise_sigma=float(noise_sigma),
-                               seed=int(seed), settle_cycles=int(suite["settle_cycles"]),
-                               simulation_rate_hz=_predictor_rate(suite),
-                               source="machdyn rivola2002 diagnosis suite")
-
-
-def _signal(rec) -> np.ndarray:
-    return np.asarray(rec.channels["signal"].data, float)
+    return suite_recording(suite, model, noise_sigma, seed,
+                           simulation_rate_hz=_predictor_rate(suite), source="machdyn rivola2002 diagnosis suite")
 
 
 def _bench_recording(suite: dict, truth):
@@ -150,7 +140,8 @@ def build_rivola2002_case(suite: dict, case: dict):
     ``single_cycle_snr``, ``cycle_rms``.
     """
     base, truth = rivola2002_case_models(suite, case)
-    clean_t, clean_b = _signal(_record(suite, truth, 0.0, 0)), _signal(_record(suite, base, 0.0, 0))
+    clean_t = recording_signal(_record(suite, truth, 0.0, 0))
+    clean_b = recording_signal(_record(suite, base, 0.0, 0))
     eff = float(np.sqrt(np.mean((clean_t - clean_b) ** 2)))
     if eff <= 0:
         raise MachdynInputError(f"case {case['id']}: the truth equals the base model",
@@ -171,7 +162,7 @@ def rivola2002_null_recording(suite: dict, seed: int):
     ``noise_rms_relative_to_cycle_rms`` x the channel's cycle RMS."""
     from ._drive import rivola2002_12dof
     base = rivola2002_12dof(float(suite["speed_rpm"]))
-    rms = float(np.std(_signal(_record(suite, base, 0.0, 0))))
+    rms = float(np.std(recording_signal(_record(suite, base, 0.0, 0))))
     rec = _record(suite, base, float(suite["nulls"]["noise_rms_relative_to_cycle_rms"]) * rms, seed)
     return base, rec
 
