@@ -13,6 +13,7 @@ import bench_integrators  # noqa: E402
 import bench_adams_gear  # noqa: E402
 import bench_rivola2002  # noqa: E402
 import diagnose_runtime  # noqa: E402
+import step_convergence  # noqa: E402
 
 
 def main(argv=None):
@@ -26,6 +27,9 @@ def main(argv=None):
     bench_rivola2002.main(smoke)
     print("== bench_adams_gear: paper 3's gear pair, FD vs solve_ivp, sweep 1 vs 2 workers ==")
     bench_adams_gear.main(smoke)
+    print("== step_convergence: accuracy of the FD step on paper 1's model, per band, vs "
+          "solve_ivp ==")
+    step_convergence.main(smoke)
     print("== diagnose_runtime: paper-1 diagnosis, today vs now, warm vs cold start, "
           "jobs 1 vs 2 ==")
     diagnose_runtime.main(smoke or ["--quick", "--specialised"])

@@ -12,6 +12,7 @@ import importlib
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 BENCH = Path(__file__).resolve().parents[1] / "benchmarks"
@@ -25,7 +26,8 @@ def _bench_on_path(monkeypatch):
 def test_every_benchmark_script_is_covered():
     scripts = {p.stem for p in BENCH.glob("*.py")}
     covered = {"bench_integrators", "diagnose_runtime", "diagnose_suite", "run_all",
-               "handwritten_dalpiaz1992", "bench_rivola2002", "bench_adams_gear"}
+               "handwritten_dalpiaz1992", "bench_rivola2002", "bench_adams_gear",
+               "step_convergence"}
     assert scripts <= covered, f"add a smoke test for {sorted(scripts - covered)}"
 
 
@@ -100,3 +102,13 @@ def test_bench_adams_gear_smoke():
     assert by["FD (specialised) wall"] > 0 and by["solve_ivp (LSODA) wall"] > 0
     assert by["delta.position max diff / range"] < 1e-3      # the two integrators agree
     assert any("ratio" in ln for ln in lines)
+
+
+def test_step_convergence_smoke_halving_the_step_lowers_the_error():
+    mod = importlib.import_module("step_convergence")
+    lines = []
+    conv = mod.main(["--smoke"], out=lines.append)
+    e = conv.error_vs_reference
+    assert e.shape == (2, 4)
+    assert np.all(e[1, :2] < e[0, :2]), e     # dt/2 closer to the reference than dt below 2 kHz
+    assert any("| dt [us] |" in ln for ln in lines)

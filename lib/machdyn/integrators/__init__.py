@@ -7,6 +7,8 @@
 - :mod:`~machdyn.integrators.reference`  scipy solve_ivp with friction switching events
 - :mod:`~machdyn.integrators.stability`  the paper's stability rules over the stroke
 - :mod:`~machdyn.integrators.decimation` block-average + FIR output decimation
+- :mod:`~machdyn.integrators.convergence` the FD step's accuracy band by band against the
+  reference path (``step_convergence``)
 """
 from machdyn.integrators.decimation import decimation_plan, decimation_response
 from machdyn.integrators.fd_kernel import fd_kernel

@@ -130,15 +130,20 @@ def kernel_output_rate_difference(suite, rate_a_hz=20000.0, rate_b_hz=40000.0, n
     The compiled kernel picks its step and output block from the output rate, so the same
     model gives slightly different signals at different rates; the diagnoser predicts at its
     own rate. Returns ``{"rms": rel, "bands": {(lo, hi): rel}}`` with ``rel`` =
-    ``||Y_a - Y_b|| / ||Y_a||`` over the band (rate b resampled to rate a by taking every
-    ``rate_b/rate_a``-th sample; ``rate_b`` must be an integer multiple of ``rate_a``).
+    ``||Y_a - Y_b|| / ||Y_a||`` over the band (rate b decimated to rate a by
+    ``scipy.signal.resample_poly``, i.e. anti-aliased; ``rate_b`` must be an integer
+    multiple of ``rate_a``). (Until 2026-12-17 every ``rate_b/rate_a``-th sample was taken
+    instead, which folded the 10-20 kHz content into the bands and inflated the figures.)
+    How far either is from the converged solution is another question:
+    ``benchmarks/step_convergence.py``.
     """
+    from scipy.signal import resample_poly
     from machdyn.bench._oos_truth import _fd_signal
     from ._null_suite import _paper1
     step = int(round(rate_b_hz / rate_a_hz))
     base = _paper1(suite)
     a = _fd_signal(base, suite, n_cycles, rate_a_hz)
-    b = _fd_signal(base, suite, n_cycles * 2, rate_b_hz)[::step][:a.size]
+    b = resample_poly(_fd_signal(base, suite, n_cycles, rate_b_hz), 1, step)[:a.size]
     A, B = np.fft.rfft(a), np.fft.rfft(b)
     fr = np.fft.rfftfreq(a.size, 1.0 / rate_a_hz)
     out = {"rms": float(np.sqrt(np.mean((a - b) ** 2) / np.mean(a ** 2))), "bands": {}}
