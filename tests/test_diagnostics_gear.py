@@ -168,3 +168,57 @@ def test_two_stage_train_other_mesh_removed_before_the_indicators():
     for gear in ("stage1 driven", "stage2 driver"):
         assert g.loc[gear, "shaft"] == "f_s1"
         assert 2.0 < g.loc[gear, "FM4"] < 4.5, g
+
+
+# --- the found-line level: calibrated to a false-alarm probability on noise ---------------
+def test_welch_degrees_of_freedom_known_values():
+    from machdyn.diagnostics._evidence import welch_degrees_of_freedom
+    assert welch_degrees_of_freedom(7, 1024, 1024) == pytest.approx(14.0)       # no overlap: 2 K
+    # Hann at 50 %: squared overlap correlation 0.1667 (Harris 1978, Table 1: 16.7 %)
+    nu = welch_degrees_of_freedom(50, 1024, 512)
+    c_squared = (2 * 50 / nu - 1) / (2 * (1 - 1 / 50))
+    assert np.sqrt(c_squared) == pytest.approx(0.1667, abs=5e-4)
+
+
+def test_noise_line_threshold_holds_its_false_alarm_rate_on_gaussian_noise():
+    # the largest of N bins of a power-averaged spectrum of white noise over its running
+    # median exceeds the threshold with the stated probability (Monte Carlo, 540 windows of
+    # 200 bins from few averages, where a fixed 6 dB is exceeded far more often)
+    from machdyn.diagnostics._evidence import noise_line_threshold_db, welch_degrees_of_freedom
+    from machdyn.signal import averaged_amplitude_spectrum, local_floor
+    rng = np.random.default_rng(20261217)
+    nseg, n_avg, n_bins, alpha = 4096, 3, 200, 0.1
+    n = nseg // 2 * (n_avg + 1)
+    dof = welch_degrees_of_freedom(n_avg, nseg, nseg - nseg // 2)
+    thr = noise_line_threshold_db(n_bins, dof, alpha)
+    hits = fixed = total = 0
+    for _ in range(60):
+        s = averaged_amplitude_spectrum(rng.standard_normal(n), 1.0, segment_length=nseg)
+        assert s.n_averages == n_avg
+        db = 20 * np.log10(s.amplitude / local_floor(s.amplitude, 41))
+        for w in db[50:50 + 9 * n_bins].reshape(9, n_bins):
+            hits += w.max() >= thr
+            fixed += w.max() >= 6.0
+            total += 1
+    sd = np.sqrt(alpha * (1 - alpha) / total)
+    assert abs(hits / total - alpha) < 4 * sd + 0.02, (hits, total, thr)
+    assert fixed / total > 3 * alpha                     # what the old fixed level did
+
+
+def test_noise_only_records_show_no_mesh_line_at_the_stated_false_alarm():
+    # 20 records of white noise only, fine resolution (0.125 Hz: 2 averages of 8 s in 12 s,
+    # windows of ~70 bins at the third GMF harmonic): with false_alarm = 0.01 per record at
+    # most one record may show any catalogue mesh line or sideband as found (P(>= 2 of 20)
+    # = 0.017); the fixed 6 dB level alone showed one in each of the 20 records
+    counts = {}
+    for fa in (0.01, None):
+        n_any = 0
+        for seed in range(20):
+            x = 0.3 * np.random.default_rng(seed).standard_normal(int(FS * 12.0))
+            d = diagnose_gear(x, (Z1, Z2), 25.0, fs_hz=FS, n_harmonics=3, n_sidebands=2,
+                              resolution_hz=0.125, min_averages=2, false_alarm=fa)
+            n_any += any(len(m.harmonics_found) or m.n_sidebands_found for m in d.mesh.itertuples())
+            assert (d.lines.threshold_db.dropna() >= 6.0).all()
+        counts[fa] = n_any
+    assert counts[0.01] <= 1, counts
+    assert counts[None] >= 10, counts

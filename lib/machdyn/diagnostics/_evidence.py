@@ -7,6 +7,12 @@ A line expected at ``f`` is looked for within its order-relative tolerance
 (:func:`machdyn.signal.local_floor`) at that bin. The line is *ambiguous* when that bin also
 lies within the tolerance window of a line of another family: the peak cannot be attributed
 to one source, so it is listed but counts as evidence for neither.
+
+A line is *found* when that prominence reaches a level a noise-only window would reach
+only with a stated probability: :func:`noise_line_threshold_db` (the largest of ``N``
+bins of a power-averaged spectrum of Gaussian noise over their running median, with the
+Welch average's degrees of freedom from :func:`welch_degrees_of_freedom`). A fixed level
+(6 dB) is exceeded by chance more often the wider the window and the fewer the averages.
 """
 from __future__ import annotations
 
@@ -16,7 +22,8 @@ import pandas as pd
 from machdyn.signal import unexplained_peaks
 
 __all__ = ["LineEvidence", "line_evidence", "ambiguous_families", "nearer_line", "peaks_frame",
-           "unexplained_frame", "PEAK_COLUMNS"]
+           "unexplained_frame", "PEAK_COLUMNS", "welch_degrees_of_freedom",
+           "noise_line_threshold_db"]
 
 #: Columns of the labelled-peak tables (``peaks``, ``unexplained``).
 PEAK_COLUMNS = ["frequency_hz", "order", "amplitude", "prominence_db", "label", "family",
@@ -26,6 +33,80 @@ PEAK_COLUMNS = ["frequency_hz", "order", "amplitude", "prominence_db", "label", 
 class LineEvidence(dict):
     """``{"label", "family", "kind", "frequency_hz", "tolerance_hz", "found_hz", "amplitude",
     "prominence_db", "ambiguous_with"}`` of one expected line."""
+
+
+def welch_degrees_of_freedom(n_segments: int, segment_length: int, step: int,
+                             window: str = "hann") -> float:
+    """Equivalent degrees of freedom of a Welch (power-averaged) spectrum bin of noise.
+
+    ``nu = 2 K / (1 + 2 sum_{j=1}^{K-1} (1 - j/K) rho(j s))``, with ``K`` segments, step ``s``
+    between segment starts and ``rho(m) = (sum_n w_n w_{n+m})^2 / (sum_n w_n^2)^2`` the
+    square of the window's overlap correlation (Percival & Walden 1993, *Spectral Analysis
+    for Physical Applications*, Eq. 292b; Welch 1967). Hann at 50 % overlap: correlation
+    0.167 (Harris 1978), ``rho = 0.028``, ``nu`` about 1.9 K; no overlap: exactly 2 K.
+
+    Parameters
+    ----------
+    n_segments : int
+        Segments averaged, ``K >= 1``.
+    segment_length : int
+        Samples per segment.
+    step : int
+        Samples between segment starts (``segment_length - noverlap``).
+    window : str
+        scipy window name.
+
+    Returns
+    -------
+    float
+        ``nu`` (1): a noise bin's power over its mean is ``chi2(nu) / nu``.
+    """
+    from scipy.signal import get_window
+    k, n, st = int(n_segments), int(segment_length), int(step)
+    if k < 1 or n < 2 or st < 1:
+        raise ValueError(f"need n_segments >= 1, segment_length >= 2, step >= 1; got {k}, {n}, {st}")
+    w = get_window(window, n, fftbins=True)
+    den = float(np.sum(w * w)) ** 2
+    acc = 0.0
+    for j in range(1, k):
+        m = j * st
+        if m >= n:
+            break
+        acc += (1.0 - j / k) * float(np.dot(w[:n - m], w[m:])) ** 2 / den
+    return 2.0 * k / (1.0 + 2.0 * acc)
+
+
+def noise_line_threshold_db(n_bins: int, dof: float, false_alarm: float) -> float:
+    """Prominence (dB, ``20 log10`` of amplitude over the running-median floor) that the
+    largest of ``n_bins`` noise-only bins exceeds with probability ``false_alarm``.
+
+    Each bin's power is ``sigma^2 chi2(nu) / nu`` (independent bins); the floor is their
+    median ``sigma^2 m_nu / nu`` (``m_nu`` the chi-square median). ``P(max > T) = 1 - (1 -
+    q)^N`` gives the per-bin tail ``q = 1 - (1 - alpha)^(1/N)`` and ``T = chi2.isf(q, nu) /
+    m_nu`` in power, ``10 log10 T`` dB. The floor's own scatter (a median over a few dozen
+    bins) is neglected: a few tenths of a dB.
+
+    Parameters
+    ----------
+    n_bins : int
+        Bins searched (the line's tolerance window).
+    dof : float
+        Degrees of freedom of a bin (:func:`welch_degrees_of_freedom`).
+    false_alarm : float
+        Probability, in ``(0, 1)``, that a window holding noise only passes.
+
+    Returns
+    -------
+    float
+        Threshold [dB].
+    """
+    from scipy.stats import chi2
+    n = max(int(n_bins), 1)
+    a = float(false_alarm)
+    if not 0.0 < a < 1.0:
+        raise ValueError(f"false_alarm must be in (0, 1), got {false_alarm!r}")
+    q = -np.expm1(np.log1p(-a) / n)
+    return float(10.0 * np.log10(chi2.isf(q, float(dof)) / chi2.median(float(dof))))
 
 
 def line_evidence(freqs_hz, amplitude, floor, line, tolerance_hz: float) -> LineEvidence:

@@ -28,7 +28,8 @@ from machdyn.signal import (SpectralLine, angle_resample, averaged_amplitude_spe
                             gear_line_catalogue, gear_train, label_frequencies, local_floor, mains_lines, na4, nb4,
                             regular_orders, time_synchronous_average)
 
-from ._evidence import (ambiguous_families, line_evidence, nearer_line, peaks_frame,
+from ._evidence import (ambiguous_families, line_evidence, nearer_line, noise_line_threshold_db,
+                        peaks_frame, welch_degrees_of_freedom,
                         unexplained_frame)
 from ._input import require_duration, require_sample_rate, resolve_signal
 
@@ -154,12 +155,21 @@ def _hunting(sig, f_pinion, z1, z2, gmf, n_harmonics):
     return f_ht, float(10 * np.log10(max(p_hunt, 1e-300) / max(p_noise, 1e-300))), ""
 
 
+def _line_threshold_db(freqs_hz, ev, dof, detect_db, false_alarm, n_lines) -> float:
+    """The level a mesh line must reach over the floor to count as found (dB)."""
+    if false_alarm is None:
+        return float(detect_db)
+    n_bins = int(np.count_nonzero(np.abs(freqs_hz - ev["frequency_hz"]) <= ev["tolerance_hz"]))
+    return max(float(detect_db),
+               noise_line_threshold_db(n_bins, dof, float(false_alarm) / max(n_lines, 1)))
+
+
 def diagnose_gear(recording, teeth, speed: float | None = None, *, channel: str | None = None,
                   fs_hz: float | None = None, tolerance_rel: float = 0.005,
                   n_harmonics: int = 3, n_sidebands: int = 3, shaft_harmonics: int = 5,
                   resolution_hz: float | None = None, min_averages: int = 4,
                   mains_hz: float | None = None, mains_harmonics: int = 4,
-                  detect_db: float = 6.0,
+                  detect_db: float = 6.0, false_alarm: float | None = 0.01,
                   ghost_orders: dict | None = None, ghost_db: float = 20.0) -> GearDiagnosis:
     """Diagnose a gear train from one vibration record: mesh families, TSA indicators, ghosts.
 
@@ -191,7 +201,15 @@ def diagnose_gear(recording, teeth, speed: float | None = None, *, channel: str 
         1-4 x mains; higher ones would collide with every shaft harmonic of a 25 Hz shaft).
     detect_db : float
         A line counts as found at this level over the running-median floor (dB,
-        ``20 log10``); also the hunting-tooth threshold (dB, power).
+        ``20 log10``), the least level whatever ``false_alarm`` gives; also the
+        hunting-tooth threshold (dB, power).
+    false_alarm : float or None
+        Probability that a record of noise only shows any mesh line or sideband of the
+        catalogue as found (default 0.01; ``None``: ``detect_db`` alone). Split evenly over
+        the catalogue's mesh lines (Bonferroni); each line's level is
+        :func:`machdyn.diagnostics._evidence.noise_line_threshold_db` for the bins of its
+        tolerance window and the Welch average's degrees of freedom, or ``detect_db`` if
+        higher (column ``threshold_db`` of ``lines``).
     ghost_orders : dict, optional
         Shaft name (``"f_in"``...) -> orders where ghosts are expected (e.g. the index-wheel
         tooth count of the hobbing machine); listed with ``expected=True`` and added to the
@@ -206,7 +224,7 @@ def diagnose_gear(recording, teeth, speed: float | None = None, *, channel: str 
     Notes
     -----
     A mesh line or sideband is *found* when the largest spectrum bin within its tolerance
-    stands ``detect_db`` over the floor and lies in the window of no line of another family
+    stands at its threshold (``detect_db``, or the ``false_alarm`` level) over the floor and lies in the window of no line of another family
     (another mesh, a shaft harmonic, mains) and is not nearer (in tolerance units) to another
     line of any family: otherwise it is listed as ambiguous. Indicators:
     :func:`machdyn.signal.gear_condition_indicators` on the TSA of the gear's own shaft with
@@ -230,8 +248,11 @@ def diagnose_gear(recording, teeth, speed: float | None = None, *, channel: str 
                         field="fs_hz")
     res = min(train.shaft_hz) / 8 if resolution_hz is None else float(resolution_hz)
     nseg = require_duration(sig, res, min_averages, what="the gear spectrum")
-    spec = averaged_amplitude_spectrum(sig.x, sig.fs_hz, segment_length=nseg)
+    spec = averaged_amplitude_spectrum(sig.x, sig.fs_hz, segment_length=nseg, overlap=0.5,
+                                       window="hann")
     f, a, df = spec.freqs_hz, spec.amplitude, spec.resolution_hz
+    dof = welch_degrees_of_freedom(spec.n_averages, spec.segment_length,
+                                   spec.segment_length - spec.segment_length // 2, "hann")
     floor = local_floor(a, max(21, int(round(4 * max(train.shaft_hz) / df))))
 
     catalogue = gear_line_catalogue(train, n_harmonics=n_h, n_sidebands=n_sb,
@@ -251,6 +272,7 @@ def diagnose_gear(recording, teeth, speed: float | None = None, *, channel: str 
 
     line_rows, mesh_rows = [], []
     hunting = {}
+    n_mesh_lines = sum(ln.family.startswith("GMF") for ln in catalogue)
     for i, gmf in enumerate(train.mesh_hz):
         fam = f"GMF{i + 1}"
         evs = []
@@ -263,8 +285,11 @@ def diagnose_gear(recording, teeth, speed: float | None = None, *, channel: str 
             if nearer is not None:            # the bin belongs to a nearer line of any family
                 ev["ambiguous_with"].append(f"nearer {nearer}")
             evs.append(ev)
+        for ev in evs:
+            ev["threshold_db"] = _line_threshold_db(f, ev, dof, detect_db, false_alarm,
+                                                    n_mesh_lines)
         det = [ev for ev in evs if not ev["ambiguous_with"]
-               and np.nan_to_num(ev["prominence_db"], nan=-np.inf) >= detect_db]
+               and np.nan_to_num(ev["prominence_db"], nan=-np.inf) >= ev["threshold_db"]]
         line_rows += [dict(ev, ambiguous_with=", ".join(ev["ambiguous_with"])) for ev in evs]
         sbs = [ev["label"] for ev in det if ev["kind"] == "sideband"]
         z1, z2 = train.teeth[i]
@@ -343,7 +368,10 @@ def diagnose_gear(recording, teeth, speed: float | None = None, *, channel: str 
                                 floor_window_hz=max(21 * df, 4 * max(train.shaft_hz)),
                                 min_frequency_hz=0.5 * min(train.shaft_hz),
                                 max_frequency_hz=1.05 * f_top)
-    rule = (f"found: largest bin within df + {tolerance_rel:g} f stands >= {detect_db:g} dB over "
+    level = (f">= {detect_db:g} dB" if false_alarm is None else
+             f">= max({detect_db:g} dB, the level noise alone reaches with probability "
+             f"{false_alarm:g} / {n_mesh_lines} lines in its window, {dof:.1f} dof)")
+    rule = (f"found: largest bin within df + {tolerance_rel:g} f stands {level} over "
             f"the running-median floor and lies in no other family's window; hunting tooth "
             f"present when the hunting-only power of the hunting-cycle TSA is >= {detect_db:g} dB "
             f"over its noise expectation; ghost: a non-regular TSA order >= {ghost_db:g} dB over "
