@@ -4,8 +4,9 @@ Reference: the generic, data-driven kernel :func:`machdyn.integrators.fd_kernel.
 (itself checked against analytic solutions and solve_ivp in test_integrators.py). The
 specialised kernel runs the same element functions and the same time loop with the
 structure bound to literals, so the histories must be identical (bit for bit) on every
-model shipped in params/models/ and on the virtual bench's truth mechanism. A new structure
-compiles once (~20 s on the shared 2-core machine), then loads from the disk cache.
+model shipped in params/models/ and (tests/test_specialise_truth.py) on the virtual bench's
+truth mechanism. A new structure compiles once (~20 s on the shared 2-core machine), then
+loads from the disk cache.
 """
 from __future__ import annotations
 
@@ -19,9 +20,7 @@ from machdyn.integrators import specialise as S
 from machdyn.models import load_model, simulate
 from machdyn.paths import resolve
 
-HISTORIES = ("position", "velocity", "acceleration", "coupled_position", "coupled_velocity",
-             "coupled_acceleration", "element_force", "element_state", "input_position",
-             "input_velocity", "reaction_force")
+from _specialise_check import assert_specialised_equals_generic
 
 
 #: the papers' large models: their specialised modules take minutes to compile on a loaded
@@ -37,12 +36,7 @@ def _models():
         if "model" in yaml.safe_load(f.read_text()):   # dalpiaz1992_truth.yaml is a table
             marks = [pytest.mark.slow] if f.stem in LARGE_MODELS else []
             out.append(pytest.param(f.stem, lambda f=f: load_model(f), marks=marks, id=f.stem))
-
-    def truth():
-        from machdyn.studies import truth_model
-        return truth_model()
-    out.append(pytest.param("bench_truth_mechanism", truth, id="bench_truth_mechanism"))
-    return out
+    return out   # the bench's truth mechanism: tests/test_specialise_truth.py (another worker)
 
 
 def test_every_large_model_exists():
@@ -53,21 +47,7 @@ def test_every_large_model_exists():
 
 @pytest.mark.parametrize("name,make", _models())
 def test_specialised_equals_generic_on_every_model(name, make):
-    model = make()
-    # a start off equilibrium, so that models driven by a placeholder input (constant) move
-    d0 = model.dofs[0]
-    model = model.with_params(d0.id, velocity=d0.velocity + 0.05)
-    t_end = 0.25
-    gen = simulate(model, t_end, kernel="generic")
-    spe = simulate(model, t_end, kernel="specialised")
-    assert gen.info["kernel"] == "generic" and spe.info["kernel"] == "specialised"
-    for h in HISTORIES:
-        np.testing.assert_array_equal(getattr(spe, h), getattr(gen, h), err_msg=f"{name}.{h}")
-    for k in gen.energy:
-        np.testing.assert_array_equal(spe.energy[k], gen.energy[k], err_msg=f"{name}.{k}")
-    # the run moved: the comparison is not one of zeros
-    assert max(np.ptp(getattr(gen, h)) for h in ("position", "reaction_force")
-               if getattr(gen, h).size) > 0
+    assert_specialised_equals_generic(name, make())
 
 
 def test_edited_values_reuse_the_compiled_kernel():

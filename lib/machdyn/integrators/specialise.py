@@ -274,11 +274,27 @@ def _pass_hoisted(kernel_src, slots) -> str:
             return node
 
     tree = _Calls().visit(tree)
+    _call_start_assembly(fdef)
     body = fdef.body
     i0 = 1 if body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) \
         else 0
     fdef.body = body[:i0] + ast.parse(_hoisted_tuples(slots)).body + body[i0:]
     return ast.unparse(ast.fix_missing_locations(tree))
+
+
+def _call_start_assembly(fdef):
+    """In the copied time loop, the one call of ``assemble_forces`` outside the time loop
+    (the initial acceleration, a statement of its own) calls ``assemble_forces_start``
+    instead: the same function compiled as a call, not inlined. numba's inliner copies the
+    whole straight-line assembly into the loop for every call site (a copy whose cost
+    grows with the square of its size); once per run, a call costs nothing, and the
+    structure compiles in about half the time. Same operations in the same order: the
+    same numbers."""
+    calls = [st for st in fdef.body if isinstance(st, ast.Expr) and isinstance(st.value, ast.Call)
+             and isinstance(st.value.func, ast.Name) and st.value.func.id == "assemble_forces"]
+    if len(calls) != 1:
+        raise RuntimeError("fd_kernel has no single initial assemble_forces(...) statement")
+    calls[0].value.func.id = "assemble_forces_start"
 
 
 def kernel_source(key) -> str:
@@ -328,6 +344,22 @@ def kernel_source(key) -> str:
     desc += "".join(f"\n#   sizes (n_dof, n_in, n_cp, n_ext, n_imp): {c[1:]}" for c in counts)
     nl = "\n"
     elements = "\n\n\n".join(funcs)
+    assembly_src = "\n".join([
+        "def assemble_forces(w, v, xin, vin, fext,",
+        "                    el_type, ea_kind, ea_idx, eb_kind, eb_idx, el_fp, el_ip,",
+        "                    cp_master, cp_table, cp_c0,",
+        "                    tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode,",
+        f"                    Q, R, F, state, capacity{hv}):",
+        "    clear_forces(Q, R, F, state, capacity)",
+        "    p_ext = 0.0", "    p_diss = 0.0", "    p_par = 0.0", "    energy = 0.0",
+        nl.join(forces) or "    pass",
+        nl.join(caps) or "    pass",
+        "    return p_ext, p_diss, p_par, energy"])
+    # the loop's assembly is inlined; the start's (once per run) is called: _call_start_assembly
+    assembly_start = "@njit(cache=True, _nrt=False)\n" + assembly_src.replace(
+        "def assemble_forces(", "def assemble_forces_start(", 1).replace(
+        "\n                    ", "\n                          ")
+    assembly_src = "@njit(cache=True, _nrt=False, inline=\"always\")\n" + assembly_src
     return f'''"""machdyn FD kernel specialised to one model structure (generated, do not edit).
 
 Written by machdyn.integrators.specialise from the structure below: the element functions
@@ -351,20 +383,9 @@ for _mod in (_assembly, _generic):   # the names the copied functions use
 {elements}
 
 
-@njit(cache=True, _nrt=False, inline="always")
-def assemble_forces(w, v, xin, vin, fext,
-                    el_type, ea_kind, ea_idx, eb_kind, eb_idx, el_fp, el_ip,
-                    cp_master, cp_table, cp_c0,
-                    tab_off, tab_len, tab_x, tab_y, tab_z, tab_mode,
-                    Q, R, F, state, capacity{hv}):
-    clear_forces(Q, R, F, state, capacity)
-    p_ext = 0.0
-    p_diss = 0.0
-    p_par = 0.0
-    energy = 0.0
-{nl.join(forces) or "    pass"}
-{nl.join(caps) or "    pass"}
-    return p_ext, p_diss, p_par, energy
+{assembly_src}
+
+{assembly_start}
 
 
 @njit(cache=True, _nrt=False, inline="always")
