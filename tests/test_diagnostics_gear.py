@@ -148,6 +148,10 @@ def test_bad_inputs_say_what_is_needed():
     with pytest.raises(MachdynInputError) as e:
         diagnose_gear(x, (Z1, Z2), None, fs_hz=FS)
     assert e.value.field == "speed"
+    for bad in (0.0, 1.0, -0.01, 5.0):
+        with pytest.raises(MachdynInputError) as e:
+            diagnose_gear(x, (Z1, Z2), 25.0, fs_hz=FS, false_alarm=bad)
+        assert e.value.field == "false_alarm" and "(0, 1)" in e.value.what
 
 
 def test_two_stage_train_other_mesh_removed_before_the_indicators():

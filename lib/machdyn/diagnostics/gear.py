@@ -224,8 +224,9 @@ def diagnose_gear(recording, teeth, speed: float | None = None, *, channel: str 
     Notes
     -----
     A mesh line or sideband is *found* when the largest spectrum bin within its tolerance
-    stands at its threshold (``detect_db``, or the ``false_alarm`` level) over the floor and lies in the window of no line of another family
-    (another mesh, a shaft harmonic, mains) and is not nearer (in tolerance units) to another
+    stands at its threshold (``detect_db``, or the ``false_alarm`` level) over the floor
+    and lies in the window of no line of another family (another mesh, a shaft harmonic,
+    mains) and is not nearer (in tolerance units) to another
     line of any family: otherwise it is listed as ambiguous. Indicators:
     :func:`machdyn.signal.gear_condition_indicators` on the TSA of the gear's own shaft with
     its tooth count as mesh order. In a multi-stage train the other gear on the same shaft is
@@ -236,8 +237,13 @@ def diagnose_gear(recording, teeth, speed: float | None = None, *, channel: str 
     ------
     MachdynInputError
         Sampled too slowly for the GMF harmonics and sidebands or for the TSA orders; record
-        too short for ``resolution_hz``; bad tooth counts; no speed.
+        too short for ``resolution_hz``; bad tooth counts; no speed; ``false_alarm`` not in
+        (0, 1).
     """
+    if false_alarm is not None and not 0.0 < float(false_alarm) < 1.0:
+        raise MachdynInputError(f"false_alarm = {false_alarm!r} is not a probability in (0, 1)",
+                                field="false_alarm",
+                                fix="give e.g. 0.01, or None for the fixed detect_db level")
     sig = resolve_signal(recording, channel=channel, speed_hz=speed, fs_hz=fs_hz)
     stages = [tuple(teeth)] if np.ndim(teeth) == 1 else [tuple(s) for s in teeth]
     train = gear_train(sig.speed_hz, stages)
