@@ -23,13 +23,14 @@ split is scored again (:func:`score_split`). ``python -m machdyn.studies.dalpiaz
 """
 from __future__ import annotations
 
-import hashlib
 import json
-import math
-import subprocess
 import sys
 import time
 from pathlib import Path
+
+from machdyn.studies._score_store import diagnoser_files, files_digest
+from machdyn.studies._score_store import git_output as _git
+from machdyn.studies._score_store import json_clean as _clean
 
 __all__ = ["SCORE_DIR", "scores_cache_key", "diagnoser_files", "files_digest", "score_file", "load_scores", "score_split",
            "key_files", "clopper_pearson", "confusion_counts", "truth_effect"]
@@ -72,47 +73,9 @@ def scores_cache_key(suite, split: str, case_ids=None) -> str:
     return files_digest(key_files(suite, split, case_ids))
 
 
-def diagnoser_files() -> list:
-    """The diagnoser's source files ``lib/machdyn/diagnose/**/*.py``, repository-relative, sorted."""
-    from machdyn.paths import resolve
-    root = Path(resolve("."))
-    return sorted(p.relative_to(root).as_posix() for p in (root / "lib/machdyn/diagnose").rglob("*.py"))
-
-
-def files_digest(rels) -> str:
-    """sha256 (hex) over the names and bytes of repository-relative files, in the given order."""
-    from machdyn.paths import resolve
-    h = hashlib.sha256()
-    for rel in rels:
-        h.update(rel.encode() + b"\0")
-        h.update(Path(resolve(rel)).read_bytes())
-    return h.hexdigest()
-
-
 def score_file(suite, split: str) -> Path:
     from machdyn.paths import resolve
     return Path(resolve(SCORE_DIR)) / f"{split}_v{suite.version}.json"
-
-
-def _git(*args) -> str:
-    from machdyn.paths import resolve
-    try:
-        return subprocess.run(["git", *args], cwd=resolve("."), capture_output=True, text=True,
-                              check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
-
-
-def _clean(x):
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    if isinstance(x, dict):
-        return {str(k): _clean(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_clean(v) for v in x]
-    if hasattr(x, "item") and not isinstance(x, (str, bytes)):
-        return _clean(x.item())
-    return x
 
 
 def _score_from_dict(d):
