@@ -10,7 +10,9 @@ parameters:            # injected by papermill
   # make reproduce runs the detection stage only (max_steps 0) on the Fig. 9 case and the
   # nulls: the full diagnosis of the three registered cases took 37.5 + 6.6 + 12.4 min with
   # jobs 2 on the loaded 2-core machine (valve4, 2026-12-17: 0 of 3 passed, the nulls clean;
-  # docs/reconstruction-rivola2002.md). Set max_steps: 2 and cases: null to run it.
+  # docs/reconstruction-rivola2002.md). Set max_steps: 2 and cases: null to run it here; the
+  # report takes the full result from the stored, keyed score of
+  # `python -m machdyn.studies.rivola2002._diagnosis_scores` while its key is current.
   cases: [constant_rocker_stiffness]
   null_seeds: null     # null: the registered null seeds
   jobs: 2
