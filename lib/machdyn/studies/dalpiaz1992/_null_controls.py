@@ -100,7 +100,7 @@ def _main(argv=None) -> int:
     from machdyn.paths import resolve
     from ._null_scores import SCORE_DIR
     from ._null_suite import load_null_suite
-    from ._oos_scores import _clean, _git
+    from machdyn.studies._score_store import git_output as _git, json_clean as _clean
     ap = argparse.ArgumentParser(description="null-suite controls (not registered)")
     ap.add_argument("--band-hz", type=float, default=None, help="diagnose band_hz (exploratory)")
     ap.add_argument("--n", type=int, default=20)

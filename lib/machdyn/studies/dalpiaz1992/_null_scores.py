@@ -68,7 +68,7 @@ def load_null_scores(suite, what: str, *, require_key: bool = True):
 
 
 def _header(suite, what):
-    from ._oos_scores import _git
+    from machdyn.studies._score_store import git_output as _git
     return {"suite": Path(suite.path).name, "version": suite.version, "what": what,
             "evidence": "out_of_sample",
             "diagnoser_commit": _git("rev-parse", "HEAD"),
@@ -90,7 +90,7 @@ def score_nulls(suite, *, jobs: int = 1, chunk: int = 10, resume: bool = True, w
     """Run the detection stage on every registered null, writing after each chunk."""
     from machdyn.io.atomic import atomic_write_text
     from ._null_suite import null_rate_summary, run_nulls
-    from ._oos_scores import _clean
+    from machdyn.studies._score_store import json_clean as _clean
     out = _header(suite, "nulls")
     out["diagnose_kwargs"] = {"max_steps": 0, "seed": suite.diagnose_seed,
                               "false_alarm_rate": suite.alpha}
@@ -191,7 +191,7 @@ def score_base_off(suite, *, case_ids=None, resume: bool = True, write: bool = T
                    log=print) -> dict:
     """Full diagnosis of every §5b case (one process), writing after each case."""
     from machdyn.io.atomic import atomic_write_text
-    from ._oos_scores import _clean
+    from machdyn.studies._score_store import json_clean as _clean
     out = _header(suite, "base_off")
     out["diagnose_kwargs"] = {"jobs": 1, "seed": suite.diagnose_seed,
                               "false_alarm_rate": suite.alpha, "effects": "all"}
