@@ -26,7 +26,45 @@ def test_key_covers_diagnoser_study_numerics_params_and_suite_but_not_the_store(
                  "params/suites/diagnose_rivola2002.yaml"):
         assert must in files, must
     assert "lib/machdyn/studies/rivola2002/_diagnosis_scores.py" not in files
+    assert "lib/machdyn/studies/rivola2002/_wavelet_map.py" not in files     # a figure module
     assert len(files) == len(set(files))
+
+
+def _rivola_imports(module: str) -> set:
+    import ast
+
+    from machdyn.paths import resolve
+    tree = ast.parse(resolve(f"lib/machdyn/studies/rivola2002/{module}.py").read_text())
+    out = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom):
+            mod = node.module or ""
+            if node.level == 1 and mod:
+                out.add(mod)
+            elif mod.startswith("machdyn.studies.rivola2002._"):
+                out.add(mod.rsplit(".", 1)[1])
+            elif mod == "machdyn.studies.rivola2002":
+                out |= {a.name for a in node.names if a.name.startswith("_")}
+    return out
+
+
+def test_the_keyed_study_modules_are_what_the_diagnosis_imports_and_the_model_hooks():
+    # the closure of _diagnosis's imports within the package, plus the modules defining the
+    # hooks the paper-2 model files name (derive:, function:)
+    import re
+
+    import machdyn.studies.rivola2002 as pkg
+    from machdyn.paths import resolve
+    todo, seen = ["_diagnosis"], set()
+    for f in sorted(resolve("params/models").glob("rivola2002_*.yaml")):
+        for name in re.findall(r"machdyn\.studies\.rivola2002:(\w+)", f.read_text()):
+            todo.append(getattr(pkg, name).__module__.rsplit(".", 1)[1])
+    while todo:
+        m = todo.pop()
+        if m not in seen:
+            seen.add(m)
+            todo += sorted(_rivola_imports(m))
+    assert seen == set(S.STUDY_MODULES)
 
 
 def _case(name, passed):

@@ -9,9 +9,9 @@ it was scored at and a **cache key**: the sha256 (:func:`machdyn.studies._score_
 of every file that decides the result (:func:`key_files`):
 
 * the diagnoser ``lib/machdyn/diagnose/**``,
-* the study package ``lib/machdyn/studies/rivola2002/*.py`` (models, bench, recordings;
-  except this module, which only stores and reads) and the shared scoring rule
-  ``lib/machdyn/studies/_diagnosis_scoring.py``,
+* the study modules the diagnosis runs (:data:`STUDY_MODULES`: models, bench, recordings,
+  orchestration; not the figure modules nor this one, which only stores and reads) and the
+  shared scoring rule ``lib/machdyn/studies/_diagnosis_scoring.py``,
 * what the models, the recordings and the signal processing run on (unlike the paper-1
   score files, whose key predates this): ``lib/machdyn/{integrators,elements,models,
   kinematics,signal,io}/**``, the sensors ``lib/machdyn/bench/*.py``, ``params.py``,
@@ -34,19 +34,24 @@ from pathlib import Path
 from machdyn.studies._score_store import (diagnoser_files, files_digest, git_output, json_clean,
                                           repo_files)
 
-__all__ = ["SCORE_DIR", "key_files", "suite_scores_key", "suite_score_file", "load_suite_scores",
-           "score_suite", "table_from_scores"]
+__all__ = ["SCORE_DIR", "STUDY_MODULES", "key_files", "suite_scores_key", "suite_score_file",
+           "load_suite_scores", "score_suite", "table_from_scores", "refresh_key"]
 
 #: where the stored scores live (committed)
 SCORE_DIR = "data/synthetic/rivola2002_diagnosis/scores"
 
-_STUDY_FILES = ("lib/machdyn/studies/rivola2002/*.py", "lib/machdyn/studies/_diagnosis_scoring.py")
+#: the study modules the diagnosis runs: ``_diagnosis`` and what it imports, transitively, and
+#: the modules of the model files' hooks (``derive:``, ``function:``); checked against the
+#: import graph by tests/test_rivola2002_diagnosis_scores.py
+STUDY_MODULES = ("_bench", "_constant_stiffness", "_diagnosis", "_drive", "_forces", "_model",
+                 "_params")
+_STUDY_FILES = tuple(f"lib/machdyn/studies/rivola2002/{m}.py" for m in STUDY_MODULES) + (
+    "lib/machdyn/studies/_diagnosis_scoring.py",)
 _NUMERICS_FILES = ("lib/machdyn/integrators/**/*.py", "lib/machdyn/elements/**/*.py",
                    "lib/machdyn/models/**/*.py", "lib/machdyn/kinematics/**/*.py",
                    "lib/machdyn/signal/**/*.py", "lib/machdyn/io/**/*.py",
                    "lib/machdyn/bench/*.py", "lib/machdyn/params.py", "lib/machdyn/units.py")
 _PARAMS_FILES = ("params/rivola2002_*.yaml", "params/models/rivola2002_*.yaml")
-_NOT_KEYED = ("lib/machdyn/studies/rivola2002/_diagnosis_scores.py",)
 
 
 def key_files(suite: dict) -> list:
@@ -55,7 +60,7 @@ def key_files(suite: dict) -> list:
     root = Path(resolve(".")).resolve()
     suite_rel = Path(suite["path"]).resolve().relative_to(root).as_posix()
     files = diagnoser_files() + repo_files(*_STUDY_FILES, *_NUMERICS_FILES, *_PARAMS_FILES)
-    return [f for f in files if f not in _NOT_KEYED] + [suite_rel]
+    return files + [suite_rel]
 
 
 def suite_scores_key(suite: dict) -> str:
@@ -171,6 +176,39 @@ def score_suite(suite: dict | None = None, *, jobs: int = 2, max_steps: int = 2,
     return out
 
 
+def refresh_key(suite: dict | None = None, *, write: bool = True) -> dict:
+    """Re-key a stored score whose keyed files are byte-identical to its scored commit.
+
+    For when the key's *definition* (:func:`key_files`) changes, not the files: every file
+    of :func:`key_files` must equal its version at the score's ``commit`` (``git diff`` of
+    that commit against the working tree empty, and none untracked); then the key of the
+    tree now is stored, with a ``rekeyed`` note. Otherwise :class:`MachdynInputError`.
+    """
+    import subprocess
+
+    from machdyn.errors import MachdynInputError
+    from machdyn.io.atomic import atomic_write_text
+    from machdyn.paths import resolve
+
+    from ._diagnosis import load_rivola2002_suite
+    suite = load_rivola2002_suite() if suite is None else suite
+    f = suite_score_file(suite)
+    d = json.loads(f.read_text())
+    files = key_files(suite)
+    diff = subprocess.run(["git", "diff", "--quiet", d["commit"], "--", *files], cwd=resolve("."))
+    untracked = git_output("ls-files", "--others", "--exclude-standard", "--", *files)
+    if diff.returncode != 0 or untracked:
+        raise MachdynInputError(f"keyed files differ from the scored commit {d['commit'][:7]}",
+                                file=str(f), field="cache_key",
+                                fix="score again: python -m machdyn.studies.rivola2002._diagnosis_scores")
+    d["cache_key"] = suite_scores_key(suite)
+    d["rekeyed"] = (f"key recomputed at {git_output('rev-parse', 'HEAD')[:7]} with the key "
+                    f"definition of then; its {len(files)} files are unchanged since {d['commit'][:7]}")
+    if write:
+        atomic_write_text(f, json.dumps(d, indent=1))
+    return d
+
+
 def _main(argv=None) -> int:
     import argparse
     ap = argparse.ArgumentParser(prog="python -m machdyn.studies.rivola2002._diagnosis_scores",
@@ -179,7 +217,12 @@ def _main(argv=None) -> int:
     ap.add_argument("--jobs", type=int, default=2, help="diagnosis worker processes (default 2)")
     ap.add_argument("--max-steps", type=int, default=2, help="diagnosis steps (default 2)")
     ap.add_argument("--no-resume", action="store_true", help="score every case again")
+    ap.add_argument("--refresh-key", action="store_true",
+                    help="only re-key the stored score (its keyed files unchanged since it was scored)")
     a = ap.parse_args(argv)
+    if a.refresh_key:
+        print(refresh_key()["rekeyed"])
+        return 0
     d = score_suite(jobs=a.jobs, max_steps=a.max_steps, resume=not a.no_resume)
     print(f"{SCORE_DIR}/suite_v{d['version']}.json: complete {d['complete']}")
     return 0
