@@ -126,3 +126,27 @@ def test_the_key_moves_when_one_keyed_byte_changes(tmp_path, monkeypatch):
     (tmp_path / "lib/b.py").write_text("k = 3\n")
     assert files_digest(["lib/a.py", "lib/b.py"]) != k0
     assert files_digest(["lib/b.py", "lib/a.py"]) != files_digest(["lib/a.py", "lib/b.py"])
+
+
+def test_refresh_key_rekeys_only_when_the_keyed_files_equal_the_scored_commit(suite, tmp_path,
+                                                                                monkeypatch):
+    from machdyn.errors import MachdynInputError
+    from machdyn.studies._score_store import git_output
+    head = git_output("rev-parse", "HEAD")
+    first = git_output("rev-list", "--max-parents=0", "HEAD").split("\n")[0]
+    if head == "unknown" or not first or first == "unknown":
+        pytest.skip("not a git clone with history")
+    f = tmp_path / "suite_v1.json"
+    monkeypatch.setattr(S, "suite_score_file", lambda s: f)
+    d, _, _ = _stored(suite, "0" * 64)
+    f.write_text(json.dumps(dict(d, commit=first)))       # the keyed files differ from then
+    with pytest.raises(MachdynInputError) as e:
+        S.refresh_key(suite)
+    assert e.value.field == "cache_key" and json.loads(f.read_text())["cache_key"] == "0" * 64
+    dirty = git_output("status", "--porcelain", "--", *S.key_files(suite))
+    if dirty:
+        pytest.skip("keyed files have uncommitted edits in this tree")
+    f.write_text(json.dumps(dict(d, commit=head)))
+    out = S.refresh_key(suite)
+    assert out["cache_key"] == S.suite_scores_key(suite) and "unchanged since" in out["rekeyed"]
+    assert S.load_suite_scores(suite)[1] == "current"
