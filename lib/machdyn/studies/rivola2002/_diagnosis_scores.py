@@ -125,6 +125,28 @@ def score_suite(suite: dict | None = None, *, jobs: int = 2, max_steps: int = 2,
     Each case (and the nulls) is written as soon as it is scored, with the key of the tree;
     with ``resume`` a stored case with the key of the tree now is kept, so an interrupted
     run continues. The file is ``complete`` once every case and the nulls are in.
+
+    Parameters
+    ----------
+    suite : dict, optional
+        The loaded suite (default: :func:`load_rivola2002_suite` of the registered file).
+    jobs : int
+        Worker processes of each diagnosis.
+    max_steps : int
+        Diagnosis steps (effects named one after the other; 0 = detection only).
+    resume : bool
+        Keep the cases already stored with the same key and settings.
+    write : bool
+        Write the file (atomically) after each case.
+    log : callable
+        One line per case.
+
+    Returns
+    -------
+    dict
+        What is stored: ``commit``, ``dirty``, ``cache_key``, ``cases`` (one
+        :class:`machdyn.diagnose._suite.CaseScore` as a dict each, with ``cpu_s``), ``nulls``,
+        ``runtime_s`` [s], ``complete``.
     """
     from machdyn.io.atomic import atomic_write_text
 
