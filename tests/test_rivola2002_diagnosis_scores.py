@@ -143,10 +143,12 @@ def test_refresh_key_rekeys_only_when_the_keyed_files_equal_the_scored_commit(su
     with pytest.raises(MachdynInputError) as e:
         S.refresh_key(suite)
     assert e.value.field == "cache_key" and json.loads(f.read_text())["cache_key"] == "0" * 64
+    with pytest.raises(MachdynInputError):                 # one reviewed file is not enough
+        S.refresh_key(suite, reviewed={"lib/machdyn/integrators/stability.py": "r"})
     dirty = git_output("status", "--porcelain", "--", *S.key_files(suite))
     if dirty:
         pytest.skip("keyed files have uncommitted edits in this tree")
     f.write_text(json.dumps(dict(d, commit=head)))
     out = S.refresh_key(suite)
-    assert out["cache_key"] == S.suite_scores_key(suite) and "unchanged since" in out["rekeyed"]
+    assert out["cache_key"] == S.suite_scores_key(suite) and "are those of" in out["rekeyed"] and "reviewed" not in out["rekeyed"]
     assert S.load_suite_scores(suite)[1] == "current"

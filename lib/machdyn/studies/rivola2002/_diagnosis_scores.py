@@ -198,34 +198,53 @@ def score_suite(suite: dict | None = None, *, jobs: int = 2, max_steps: int = 2,
     return out
 
 
-def refresh_key(suite: dict | None = None, *, write: bool = True) -> dict:
-    """Re-key a stored score whose keyed files are byte-identical to its scored commit.
+def refresh_key(suite: dict | None = None, *, reviewed: dict | None = None,
+                write: bool = True) -> dict:
+    """Re-key a stored score whose keyed files are those of its scored commit.
 
-    For when the key's *definition* (:func:`key_files`) changes, not the files: every file
-    of :func:`key_files` must equal its version at the score's ``commit`` (``git diff`` of
-    that commit against the working tree empty, and none untracked); then the key of the
-    tree now is stored, with a ``rekeyed`` note. Otherwise :class:`MachdynInputError`.
+    For when the key's *definition* (:func:`key_files`) changes, or when a keyed file
+    changed in a way that was reviewed not to touch the diagnosis: every file of
+    :func:`key_files` must equal its version at the score's ``commit`` (``git diff`` of that
+    commit against the working tree), except the files of ``reviewed``, each with the
+    reason it does not move the result; none may be untracked. Then the key of the tree now
+    is stored with a ``rekeyed`` note listing the reviewed files, their ``git diff
+    --numstat`` and reasons (the notebook prints it next to the rows). Otherwise
+    :class:`MachdynInputError`.
+
+    Parameters
+    ----------
+    suite : dict, optional
+        The loaded suite (default the registered file).
+    reviewed : dict, optional
+        ``{repository-relative path: reason}`` of keyed files allowed to differ.
+    write : bool
+        Write the re-keyed file (atomically).
     """
-    import subprocess
-
     from machdyn.errors import MachdynInputError
     from machdyn.io.atomic import atomic_write_text
-    from machdyn.paths import resolve
 
     from ._diagnosis import load_rivola2002_suite
     suite = load_rivola2002_suite() if suite is None else suite
+    reviewed = dict(reviewed or {})
     f = suite_score_file(suite)
     d = json.loads(f.read_text())
     files = key_files(suite)
-    diff = subprocess.run(["git", "diff", "--quiet", d["commit"], "--", *files], cwd=resolve("."))
+    changed = [x for x in git_output("diff", "--name-only", d["commit"], "--", *files).split("\n") if x]
     untracked = git_output("ls-files", "--others", "--exclude-standard", "--", *files)
-    if diff.returncode != 0 or untracked:
-        raise MachdynInputError(f"keyed files differ from the scored commit {d['commit'][:7]}",
+    unreviewed = sorted(set(changed) - set(reviewed))
+    if untracked or unreviewed or "unknown" in changed:
+        raise MachdynInputError(f"keyed files differ from the scored commit {d['commit'][:7]}: "
+                                f"{unreviewed or untracked or 'git unavailable'}",
                                 file=str(f), field="cache_key",
                                 fix="score again: python -m machdyn.studies.rivola2002._diagnosis_scores")
+    notes = []
+    for path in changed:
+        stat = git_output("diff", "--numstat", d["commit"], "--", path).split("\t")
+        notes.append(f"{path} (+{stat[0]} -{stat[1]}: {reviewed[path]})")
     d["cache_key"] = suite_scores_key(suite)
-    d["rekeyed"] = (f"key recomputed at {git_output('rev-parse', 'HEAD')[:7]} with the key "
-                    f"definition of then; its {len(files)} files are unchanged since {d['commit'][:7]}")
+    d["rekeyed"] = (f"key recomputed at {git_output('rev-parse', 'HEAD')[:7]}; its {len(files)} files "
+                    f"are those of {d['commit'][:7]}"
+                    + (f" except, reviewed: {'; '.join(notes)}" if notes else ""))
     if write:
         atomic_write_text(f, json.dumps(d, indent=1))
     return d
@@ -241,9 +260,12 @@ def _main(argv=None) -> int:
     ap.add_argument("--no-resume", action="store_true", help="score every case again")
     ap.add_argument("--refresh-key", action="store_true",
                     help="only re-key the stored score (its keyed files unchanged since it was scored)")
+    ap.add_argument("--reviewed", nargs=2, action="append", metavar=("PATH", "REASON"), default=[],
+                    help="with --refresh-key: a keyed file allowed to differ, and why it does not "
+                         "move the result")
     a = ap.parse_args(argv)
     if a.refresh_key:
-        print(refresh_key()["rekeyed"])
+        print(refresh_key(reviewed=dict(a.reviewed))["rekeyed"])
         return 0
     d = score_suite(jobs=a.jobs, max_steps=a.max_steps, resume=not a.no_resume)
     print(f"{SCORE_DIR}/suite_v{d['version']}.json: complete {d['complete']}")
