@@ -33,7 +33,8 @@ from machdyn.paths import resolve
 __all__ = ["SENSITIVITY_RUN_FILE", "Reading", "ReadingAlternatives", "ReportedNumber",
            "REPORTED_NUMBERS", "load_sensitivity_alternatives", "table_values",
            "with_reading", "rivola2002_12dof_from_values", "reported_numbers",
-           "bench_reference", "sensitivity_table"]
+           "bench_reference", "sensitivity_table", "flagged_pairs", "sensitivity_matrix",
+           "write_sensitivity_table", "criterion"]
 
 #: the run file that lists the alternative readings
 SENSITIVITY_RUN_FILE = "params/runs/rivola2002_sensitivity.yaml"
@@ -737,3 +738,63 @@ def sensitivity_table(alternatives, *, speeds_rpm=(6500.0,), n_revolutions: int 
             "kernel_signatures_after_all": kernel_signature_count(),
             "chosen": {k: float(chosen[k]) for k in numbers}, "readings": len(todo)}
     return pd.DataFrame(rows), info
+
+
+def flagged_pairs(table):
+    """One line per (parameter, number) whose largest |relative change| exceeds the threshold.
+
+    The reading that moves the number most is kept (``table`` from :func:`sensitivity_table`).
+    """
+    flagged = table[table["flag"]]
+    if flagged.empty:
+        return flagged
+    idx = flagged["relative_change"].abs().groupby([flagged["parameter"], flagged["key"]]).idxmax()
+    return flagged.loc[sorted(idx.values)].reset_index(drop=True)
+
+
+def sensitivity_matrix(table):
+    """|relative change| as a (reading x number) matrix: (labels_y, labels_x, keys, values)."""
+    readings = list(dict.fromkeys(zip(table["parameter"], table["alternative"], table["row"])))
+    keys = list(dict.fromkeys(table["key"]))
+    items = dict(zip(table["key"], table["item"]))
+    m = np.full((len(readings), len(keys)), np.nan)
+    pos = {r: i for i, r in enumerate(readings)}
+    col = {k: j for j, k in enumerate(keys)}
+    for p, a, r, k, v in zip(table["parameter"], table["alternative"], table["row"], table["key"],
+                             table["relative_change"]):
+        m[pos[(p, a, r)], col[k]] = abs(float(v))
+    ylabels = [f"{p} = {a} (row {r})" for p, a, r in readings]
+    xlabels = [f"{items[k]}: {k.split('_', 1)[1].replace('_', ' ')}" for k in keys]
+    return ylabels, xlabels, keys, m
+
+
+def write_sensitivity_table(table, output_dir, name: str = "sensitivity") -> tuple:
+    """The table as ``<name>.csv`` and ``<name>.md`` in ``output_dir``, atomically.
+
+    Returns
+    -------
+    (Path, Path)
+    """
+    from pathlib import Path
+
+    from machdyn.io.atomic import atomic_write_text
+    out = Path(output_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    cols = ["parameter", "row", "chosen", "alternative", "item", "number", "unit",
+            "value_chosen", "value_alternative", "relative_change", "flag"]
+    csv = atomic_write_text(out / f"{name}.csv", table.to_csv(index=False, float_format="%.6g"))
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    for rec in table[cols].itertuples(index=False):
+        cells = []
+        for c, v in zip(cols, rec):
+            if c == "relative_change":
+                cells.append(f"{100 * v:+.1f} %")
+            elif isinstance(v, float):
+                cells.append(f"{v:.4g}")
+            elif isinstance(v, (bool, np.bool_)):
+                cells.append("**> 10 %**" if v else "")
+            else:
+                cells.append(str(v).replace("|", "/"))
+        lines.append("| " + " | ".join(cells) + " |")
+    md = atomic_write_text(out / f"{name}.md", "\n".join(lines) + "\n")
+    return csv, md
