@@ -174,3 +174,37 @@ def test_range_and_q_readings_map_onto_the_model_tables():
     assert model.element("joint4").params["damping_q"] == 4.5e-5
     with pytest.raises(MachdynInputError, match="tau2"):
         rivola2002_12dof_from_values(dict(base, tau2=2.0 / 3.0))
+
+
+# ------------------------------------------------------------------ 3. the numbers
+def test_chosen_numbers_are_the_figure_functions_and_alternatives_reuse_the_kernel():
+    from machdyn.integrators.specialise import kernel_signature_count
+    from machdyn.studies import (contact_force_cycle, phase_peaks, pulley_speed_cycle,
+                                 valve_acceleration_comparison)
+    n = 3
+    benches = {6500.0: sens.bench_reference(6500.0, n, 2002)}
+    nums = sens.reported_numbers(table_values(), n_revolutions=n, benches=benches, cache={})
+    # Figs. 4-6: the notebook's valve_acceleration_comparison + phase_peaks, exactly
+    vac = valve_acceleration_comparison(6500.0, n_revolutions=n, seed=2002)
+    pm = phase_peaks(vac.model_angle_deg, vac.model_norm, sens.PHASES)
+    pb = phase_peaks(vac.bench_angle_deg, vac.bench_norm, sens.PHASES)
+    assert nums["fig6_opening_ratio"] == pm["opening (positive)"] / pb["opening (positive)"]
+    assert nums["fig6_negative_ratio"] == pm["negative"] / pb["negative"]
+    # Figs. 10, 12: contact_force_cycle, exactly
+    nominal = contact_force_cycle(6500.0, n_revolutions=n)
+    increased = contact_force_cycle(6500.0, n_revolutions=n, backlash="increased")
+    assert nums["fig10_share"] == nominal.share_in_positive_acceleration()
+    peaks = [float(np.max(c.force_n[(c.angle_deg >= 100) & (c.angle_deg < 160)]))
+             for c in (nominal, increased)]
+    assert nums["fig12_rise"] == pytest.approx(100 * (peaks[1] / peaks[0] - 1), rel=1e-12)
+    # Fig. 11: pulley_speed_cycle samples at 50 kHz, the study at 200 kHz: within 3 rpm
+    cyc = pulley_speed_cycle(6500.0, n_revolutions=n)
+    assert nums["fig11_pulley_max"] == pytest.approx(np.max(cyc.pulley_rpm), abs=3.0)
+    assert nums["fig11_pulley_min"] == pytest.approx(np.min(cyc.pulley_rpm), abs=3.0)
+    # an alternative reading: no new compile, and it does move its number (a heavier pulley
+    # oscillates less: Fig. 11 estimate of the J1 note)
+    sig = kernel_signature_count()
+    alt = sens.reported_numbers(with_reading(table_values(), _alt("J1"), Reading(1.65e-3, "x", {})),
+                                n_revolutions=n, benches=benches, cache={})
+    assert kernel_signature_count() == sig
+    assert alt["fig11_oscillation"] < 0.5 * nums["fig11_oscillation"]
