@@ -20,8 +20,8 @@ parameters:            # injected by papermill
     fig7_seat_minus_bench: 160.0
     # the nominal rise is ~1 %: the scale is the paper's smallest admissible reading (row 4a)
     fig12_rise: 10.0
-  # symbols of the FAST mode (nbval): the driveline readings of Fig. 11 and one backlash
-  fast_symbols: [J1, delta4_increased]
+  # symbols of the FAST mode (nbval): their flags lie far from the 10 % line (a stable row set)
+  fast_symbols: [kb1, delta4_increased, delta6_increased]
   # ---------------------------------------------------------------------------------------
   # The other admissible readings of every reconstructed Table 1 value (SI, the unit of the
   # table's value). Each reading deletes to the damaged token of its row (checked in
