@@ -208,3 +208,18 @@ def test_chosen_numbers_are_the_figure_functions_and_alternatives_reuse_the_kern
                                 n_revolutions=n, benches=benches, cache={})
     assert kernel_signature_count() == sig
     assert alt["fig11_oscillation"] < 0.5 * nums["fig11_oscillation"]
+
+
+def test_reference_scales_and_flagged_pairs():
+    import pandas as pd
+    assert sens._reference(None, -2.0) == 2.0
+    assert sens._reference(160.0, 271.8) == 160.0
+    assert sens._reference({"about": 6500.0}, 6845.0) == pytest.approx(345.0)
+    with pytest.raises(MachdynInputError, match="reference scale"):
+        sens._reference({"around": 6500.0}, 6845.0)
+    # two readings of one parameter: the pair keeps the reading that moves the number most
+    t = pd.DataFrame({"parameter": ["J1", "J1", "J1", "kb2"], "key": ["a", "a", "b", "a"],
+                      "relative_change": [0.2, -0.5, 0.05, 0.11], "flag": [True, True, False, True],
+                      "alternative": ["x", "y", "x", "z"]})
+    f = sens.flagged_pairs(t)
+    assert list(zip(f["parameter"], f["key"], f["alternative"])) == [("J1", "a", "y"), ("kb2", "a", "z")]

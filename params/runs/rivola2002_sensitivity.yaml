@@ -20,6 +20,13 @@ parameters:            # injected by papermill
     fig7_seat_minus_bench: 160.0
     # the nominal rise is ~1 %: the scale is the paper's smallest admissible reading (row 4a)
     fig12_rise: 10.0
+    # ADDED AFTER the first full result (12:16 UTC): measured on the absolute speed the pulley
+    # extremes moved < 5 % while their excursion about the 6500 rpm mean changed by up to 80 %
+    # (J1 = 1.65e-3: 6845 -> 6572 rpm); the scale is the excursion |chosen - 6500 rpm|. The rows
+    # of these two numbers say criterion_fixed: after_result
+    fig11_pulley_max: {about: 6500.0}
+    fig11_pulley_min: {about: 6500.0}
+  scales_fixed_after_result: [fig11_pulley_max, fig11_pulley_min]
   # symbols of the FAST mode (nbval): their flags lie far from the 10 % line (a stable row set)
   fast_symbols: [kb1, delta4_increased, delta6_increased]
   # ---------------------------------------------------------------------------------------

@@ -69,3 +69,6 @@ diagnose_oos_suite: {rel: 1.0e-9, abs: 1.0e-9}
 
 # issue 13 §5 null suite: the notebook reads committed score files (its live re-runs are only asserted): exact
 diagnose_null_rate: {rel: 1.0e-9, abs: 1.0e-9}
+# Table 1 sensitivity (fast: kb1, delta4/delta6 increased): the Fig. 12 rise with an alternative
+# reading (contact-force peaks, impacts: as Fig. 12) and the count of flagged pairs
+rivola2002_sensitivity: {rel: 0.05, abs: 0.05}

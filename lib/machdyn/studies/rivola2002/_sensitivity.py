@@ -657,6 +657,21 @@ def reported_numbers(values: Mapping, *, speeds_rpm=(6500.0,), n_revolutions: in
     return out
 
 
+def _reference(scale, chosen: float) -> float:
+    """The scale a change is divided by: |chosen| (None), a fixed number, or
+    ``{about: x}`` = |chosen - x| (an excursion about a mean, e.g. the pulley speed about
+    the 6500 rpm camshaft speed)."""
+    if scale is None:
+        return abs(float(chosen))
+    if isinstance(scale, Mapping):
+        if set(scale) != {"about"}:
+            raise MachdynInputError(f"reference scale {dict(scale)!r}", file=resolve(SENSITIVITY_RUN_FILE),
+                                    field="parameters.reference_scales",
+                                    fix="give a number or {about: <value>}")
+        return abs(float(chosen) - float(scale["about"]))
+    return float(scale)
+
+
 def _value_text(v, unit: str) -> str:
     if isinstance(v, tuple):
         return " ÷ ".join(f"{x:.4g}" for x in v) + f" {unit}"
@@ -677,8 +692,8 @@ def sensitivity_table(alternatives, *, speeds_rpm=(6500.0,), n_revolutions: int 
     threshold : float
         Relative change that flags a reading as mattering (the issue's 10 %).
     reference_scales : Mapping, optional
-        number key -> the scale the change is divided by, instead of |the chosen value|
-        (run file, fixed before the results).
+        number key -> the scale the change is divided by, instead of |the chosen value|:
+        a number, or ``{about: x}`` for |chosen - x| (run file).
     progress : bool
         A progress bar (tqdm) over the alternative readings.
 
@@ -719,7 +734,7 @@ def sensitivity_table(alternatives, *, speeds_rpm=(6500.0,), n_revolutions: int 
         unit = _table1().unit_si(alt.symbol)
         for k, num in numbers.items():
             c, a = float(chosen[k]), float(got[k])
-            ref = float(scales.get(k, abs(c)))
+            ref = _reference(scales.get(k), c)
             rel = (a - c) / ref if ref > 0 else (0.0 if a == c else float("inf"))
             rows.append({"parameter": " = ".join((alt.symbol, *alt.also)), "symbol": alt.symbol,
                          "row": alt.row, "chosen": _value_text(base[alt.symbol], unit),
