@@ -7,19 +7,37 @@ Used by ``params/sweeps/adams_gear_table1_ds.yaml`` through :mod:`machdyn.sweep`
 """
 from __future__ import annotations
 
+import functools
 import time
 
 import numpy as np
 
+from machdyn.integrators.stability import exclusive_contacts_time_step
 from machdyn.models import load_model, simulate
 from machdyn.paths import resolve
 
 from ._pair_model import GEAR_PAIR_MODEL, omega2_statistics, pair_values
 
-__all__ = ["BUSHINGS", "bushing_variant", "design_point"]
+__all__ = ["BUSHINGS", "FLANKS", "bushing_variant", "design_point"]
 
 #: The four radial bushing elements of the model (two shafts x two directions).
 BUSHINGS = ("bushing1_y", "bushing1_z", "bushing2_y", "bushing2_z")
+#: The two tooth-flank contacts; the backlash keeps them from being closed together.
+FLANKS = ("drive_flank", "coast_flank")
+
+
+@functools.lru_cache(maxsize=4)
+def _base_model(model_file: str):
+    """The model file loaded once per process (a ``Model`` is immutable; a sweep worker runs
+    many points of it)."""
+    return load_model(resolve(model_file))
+
+
+@functools.lru_cache(maxsize=1)
+def _pitch_values() -> tuple:
+    """``(rb1, rb2, p_b)`` [m] of :func:`pair_values`, derived once per process."""
+    v = pair_values()
+    return float(v["rb1"]), float(v["rb2"]), float(v["p_b"])
 
 
 def bushing_variant(model, K_n_per_m: float, C_ns_per_m: float, implicit_damping: bool = False):
@@ -53,7 +71,8 @@ def bushing_variant(model, K_n_per_m: float, C_ns_per_m: float, implicit_damping
 
 def design_point(K_n_per_m: float, C_ns_per_m: float, t_end_s: float = 5.0,
                  t_stable_s: float = 2.5, output_rate_hz: float = 2000.0,
-                 model_file: str = GEAR_PAIR_MODEL, implicit_damping: bool = False) -> dict:
+                 model_file: str = GEAR_PAIR_MODEL, implicit_damping: bool = False,
+                 exclusive_flanks: bool = False) -> dict:
     """One point of the design study / DOE: simulate and reduce to the table's quantities.
 
     Parameters
@@ -71,6 +90,14 @@ def design_point(K_n_per_m: float, C_ns_per_m: float, t_end_s: float = 5.0,
     implicit_damping : bool
         Bushing dampers implicit in the FD step (see :func:`bushing_variant`); Table 2's
         C up to 1e9 N s/mm needs it.
+    exclusive_flanks : bool
+        Take the automatic step from the stability limit with one flank closed at a time
+        (:func:`machdyn.integrators.stability.exclusive_contacts_time_step` over
+        :data:`FLANKS`: the backlash keeps the drive and the coast flank from being closed
+        together), instead of both closed at once; at the DOE's levels this doubles the
+        step for K <= 1e5 N/mm (5.7 -> 11.4 us, set by the mesh contact; K = 1e6 N/mm:
+        6.6 us, K = 1e7 N/mm: 2.2 us, set by the bushings). Convergence against half
+        that step: ``benchmarks/README.md`` (adams-gear Table 2 DOE).
 
     Returns
     -------
@@ -81,19 +108,21 @@ def design_point(K_n_per_m: float, C_ns_per_m: float, t_end_s: float = 5.0,
         ``teeth_lost`` (lag of the wheel behind the kinematic angle at the end, in base
         pitches along the line of action); ``dt_s`` and ``wall_time_sim_s``.
     """
-    model = bushing_variant(load_model(resolve(model_file)), K_n_per_m, C_ns_per_m,
+    model = bushing_variant(_base_model(str(model_file)), K_n_per_m, C_ns_per_m,
                             implicit_damping=bool(implicit_damping))
+    lim = exclusive_contacts_time_step(model, [FLANKS]) if exclusive_flanks else None
     t0 = time.perf_counter()
-    res = simulate(model, float(t_end_s), output_rate_hz=float(output_rate_hz))
+    res = simulate(model, float(t_end_s), output_rate_hz=float(output_rate_hz), stability=lim)
     wall = time.perf_counter() - t0
-    df = res.to_dataframe()
     t = np.asarray(res.time_s, float)
-    stats = omega2_statistics(t, df["theta2.velocity"].to_numpy(), float(t_stable_s))
-    v = pair_values()
-    rb1, rb2, pb = v["rb1"], v["rb2"], v["p_b"]
-    w1 = df["theta1.velocity"].to_numpy()
-    lag = (df["theta1.position"].to_numpy()[-1] * rb1 - df["theta2.position"].to_numpy()[-1] * rb2)
-    sep = df["z2.position"].to_numpy() - df["z1.position"].to_numpy()
+    dof = {d: i for i, d in enumerate(res.dof_ids)}
+    pos, vel = res.position, res.velocity         # the two histories read (not all twelve)
+    stats = omega2_statistics(t, vel[:, dof["theta2"]], float(t_stable_s))
+    rb1, rb2, pb = _pitch_values()
+    w1 = res.input_velocity[:, res.input_ids.index("theta1")]
+    lag = (res.input_position[-1, res.input_ids.index("theta1")] * rb1
+           - pos[-1, dof["theta2"]] * rb2)
+    sep = pos[:, dof["z2"]] - pos[:, dof["z1"]]
     stable = t >= float(t_stable_s)
     return dict(stats, omega2_kinematic_deg_s=float(np.rad2deg(np.mean(w1[stable]) * rb1 / rb2)),
                 max_separation_mm=float(1e3 * np.max(sep)), teeth_lost=float(lag / pb),
