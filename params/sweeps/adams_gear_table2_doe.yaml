@@ -1,5 +1,5 @@
 sweep: adams_gear_table2_doe
-description: "adams-gear Table 2 DOE: the full 7 x 7 grid of bushing K = 1e1 ... 1e7 N/mm and C = 1e3 ... 1e9 N s/mm (per bushing), RMS and mean of omega2 after 2.5 s of 5 s, bushing dampers implicit in the FD step"
+description: "adams-gear Table 2 DOE: the full 7 x 7 grid of bushing K = 1e1 ... 1e7 N/mm and C = 1e3 ... 1e9 N s/mm (per bushing), RMS and mean of omega2 after 2.5 s of 5 s, bushing dampers implicit in the FD step, step limit with one tooth flank closed at a time"
 function: machdyn.studies.adams_gear:design_point
 seed: 20261216
 grid:                                   # SI; the paper's levels (params/adams_gear_table2.yaml K_level, C_level)
@@ -10,4 +10,5 @@ constants:
   t_stable_s: 2.5
   output_rate_hz: 2000.0                # the paper's 0.5 ms output step
   implicit_damping: true                # C up to 1e12 N s/m on ~3 kg shafts: the explicit rule would need dt < 1e-12 s
+  exclusive_flanks: true                # the step limit with one flank closed at a time (the backlash separates them): 2x the step at K <= 1e5 N/mm, converged (benchmarks/README.md)
 output: build/sweeps/adams_gear_table2_doe.csv

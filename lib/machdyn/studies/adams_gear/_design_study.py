@@ -72,7 +72,7 @@ def bushing_variant(model, K_n_per_m: float, C_ns_per_m: float, implicit_damping
 def design_point(K_n_per_m: float, C_ns_per_m: float, t_end_s: float = 5.0,
                  t_stable_s: float = 2.5, output_rate_hz: float = 2000.0,
                  model_file: str = GEAR_PAIR_MODEL, implicit_damping: bool = False,
-                 exclusive_flanks: bool = False) -> dict:
+                 exclusive_flanks: bool = False, dt_s: float | None = None) -> dict:
     """One point of the design study / DOE: simulate and reduce to the table's quantities.
 
     Parameters
@@ -98,6 +98,10 @@ def design_point(K_n_per_m: float, C_ns_per_m: float, t_end_s: float = 5.0,
         step for K <= 1e5 N/mm (5.7 -> 11.4 us, set by the mesh contact; K = 1e6 N/mm:
         6.6 us, K = 1e7 N/mm: 2.2 us, set by the bushings). Convergence against half
         that step: ``benchmarks/README.md`` (adams-gear Table 2 DOE).
+    dt_s : float, optional
+        Integration step [s] (default: automatic, 0.8 x the stability limit; a step above
+        the limit is refused by :func:`machdyn.models.simulate`), e.g. half the automatic
+        step for a convergence check.
 
     Returns
     -------
@@ -112,7 +116,8 @@ def design_point(K_n_per_m: float, C_ns_per_m: float, t_end_s: float = 5.0,
                             implicit_damping=bool(implicit_damping))
     lim = exclusive_contacts_time_step(model, [FLANKS]) if exclusive_flanks else None
     t0 = time.perf_counter()
-    res = simulate(model, float(t_end_s), output_rate_hz=float(output_rate_hz), stability=lim)
+    res = simulate(model, float(t_end_s), output_rate_hz=float(output_rate_hz), stability=lim,
+                   dt_s=None if dt_s is None else float(dt_s))
     wall = time.perf_counter() - t0
     t = np.asarray(res.time_s, float)
     dof = {d: i for i, d in enumerate(res.dof_ids)}
