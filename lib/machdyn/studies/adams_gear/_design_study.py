@@ -40,6 +40,17 @@ def _pitch_values() -> tuple:
     return float(v["rb1"]), float(v["rb2"]), float(v["p_b"])
 
 
+@functools.lru_cache(maxsize=64)
+def _flank_stability(model_file: str, K_n_per_m: float, C_ns_per_m: float | None):
+    """:func:`exclusive_contacts_time_step` over :data:`FLANKS` of the bushing variant, once
+    per process and (K, C); ``C_ns_per_m=None``: dampers implicit, which the limit does not
+    depend on (the damping rule leaves implicit dampers out), so the 7 C of a K share it."""
+    implicit = C_ns_per_m is None
+    model = bushing_variant(_base_model(model_file), K_n_per_m, 1.0 if implicit else C_ns_per_m,
+                            implicit_damping=implicit)
+    return exclusive_contacts_time_step(model, [FLANKS])
+
+
 def bushing_variant(model, K_n_per_m: float, C_ns_per_m: float, implicit_damping: bool = False):
     """The model with every bushing at stiffness K and damping C (per bushing).
 
@@ -114,7 +125,10 @@ def design_point(K_n_per_m: float, C_ns_per_m: float, t_end_s: float = 5.0,
     """
     model = bushing_variant(_base_model(str(model_file)), K_n_per_m, C_ns_per_m,
                             implicit_damping=bool(implicit_damping))
-    lim = exclusive_contacts_time_step(model, [FLANKS]) if exclusive_flanks else None
+    lim = None
+    if exclusive_flanks:
+        lim = _flank_stability(str(model_file), float(K_n_per_m),
+                               None if implicit_damping else float(C_ns_per_m))
     t0 = time.perf_counter()
     res = simulate(model, float(t_end_s), output_rate_hz=float(output_rate_hz), stability=lim,
                    dt_s=None if dt_s is None else float(dt_s))
