@@ -71,6 +71,11 @@ def run_point(function: str, index: int, point: dict, constants: dict, seed: int
     return index, row
 
 
+def _module_of(function: str) -> str:
+    """The module of a dotted function path (``pkg.mod:fn`` or ``pkg.mod.fn``)."""
+    return function.split(":")[0] if ":" in function else function.rpartition(".")[0]
+
+
 def run_serial(tasks) -> Iterator[tuple[int, dict]]:
     """Run the tasks one after the other in this process."""
     for task in tasks:
@@ -90,8 +95,15 @@ def run_processes(tasks, jobs: int | None) -> Iterator[tuple[int, dict]]:
     # workers start from a clean server process (not a fork of this one, which may hold
     # threads: a progress bar, a Dask client, numba's) and import the function themselves
     method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
-    pool = ProcessPoolExecutor(max_workers=min(workers, max(1, len(tasks))),
-                               mp_context=multiprocessing.get_context(method))
+    ctx = multiprocessing.get_context(method)
+    if method == "forkserver" and tasks:
+        # the server imports the sweep function's module once (numpy, scipy, numba, the
+        # library) and every worker forks from it with the imports done, instead of each
+        # worker importing them again (seconds per worker); takes effect when this process
+        # starts its server, i.e. at its first local sweep; an import error is left to the
+        # worker, where run_point records it
+        ctx.set_forkserver_preload(["__main__", _module_of(tasks[0][0])])
+    pool = ProcessPoolExecutor(max_workers=min(workers, max(1, len(tasks))), mp_context=ctx)
     try:
         futures = [pool.submit(run_point, *task) for task in tasks]
         for fut in as_completed(futures):
