@@ -26,3 +26,13 @@ def failing(a):
     if a == 2:
         raise ValueError("a == 2 is not allowed")
     return {"twice": 2 * a}
+
+
+#: the process that imported this module (the fork server when the pool preloads it)
+IMPORT_PID = os.getpid()
+
+
+def import_process(a):
+    """``imported_here`` = 1 if this module was imported by the calling process itself, 0 if
+    it came with the process (imported by the fork server before the worker forked)."""
+    return {"imported_here": int(IMPORT_PID == os.getpid()), "pid": os.getpid()}

@@ -343,3 +343,23 @@ def test_shipped_sweep_files_load_and_the_contact_ratio_chart_runs(tmp_path):
     z25 = t[t["pressure_angle_deg"] == 25.0].set_index(["pinion_teeth", "gear_teeth"])
     assert (z25["contact_ratio"] < z20["contact_ratio"]).all()
     assert z20.loc[(30, 100), "contact_ratio"] > z20.loc[(17, 36), "contact_ratio"]
+
+
+def test_local_workers_fork_with_the_function_module_imported(tmp_path):
+    # a fresh interpreter (its fork server starts with this sweep): the workers find the
+    # sweep function's module already imported by the server (preload), not by themselves
+    run = tmp_path / "pre.yaml"
+    run.write_text(f"function: sweep_functions:import_process\nseed: 1\n"
+                   f"grid:\n  a: [1, 2, 3, 4]\noutput: {tmp_path / 'pre.csv'}\n")
+    code = ("import sys\nfrom machdyn.sweep import run_sweep\n"
+            "if __name__ == '__main__':\n"
+            f"    t = run_sweep({str(run)!r}, jobs=2, progress=False).table\n"
+            "    print(t.imported_here.tolist(), t.status.tolist(), t.pid.nunique())\n")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(Path(__file__).parent),
+                                                       os.environ.get("PYTHONPATH", "")]))
+    script = tmp_path / "main.py"
+    script.write_text(code)
+    out = subprocess.run([sys.executable, str(script)], env=env, capture_output=True, text=True,
+                         timeout=300)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert out.stdout.strip().splitlines()[-1].startswith("[0, 0, 0, 0] ['ok', 'ok', 'ok', 'ok']")
