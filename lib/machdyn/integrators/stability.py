@@ -31,8 +31,8 @@ from scipy import linalg
 
 from machdyn.elements import base as B
 
-__all__ = ["stable_time_step", "exclusive_contacts_time_step", "StabilityLimit", "STIFFNESS_RULE",
-           "DAMPING_RULE"]
+__all__ = ["stable_time_step", "exclusive_contacts_time_step", "scheme_time_step_limit",
+           "scheme_spectral_radius", "StabilityLimit", "STIFFNESS_RULE", "DAMPING_RULE"]
 
 STIFFNESS_RULE = 0.31  #: dt < 0.31 / Omega_max (Dalpiaz & Maggiore 1992, Sec. 3.1)
 DAMPING_RULE = 0.25    #: dt < 0.25 / (q Omega_max^2) (ibid.), generalised to lambda_max(M^-1 C)
@@ -61,6 +61,29 @@ class StabilityLimit:
     damping_rate_max_1_s: float
 
 
+def _stroke_matrices(cm, n_positions):
+    """``(M, K, C_explicit, C_implicit)`` of the compiled model ``cm`` linearised at
+    ``n_positions`` positions over the stroke (every tabulated coordinate moved through its
+    table range jointly; one position without tables), gaps closed, damping at its largest;
+    ``C_explicit`` without the central-velocity (implicit) dampers, which are ``C_implicit``."""
+    from machdyn.models.modal import linearised_matrices
+    n_in = len(cm.model.inputs)
+    fracs = np.linspace(0.0, 1.0, n_positions) if cm.table_coords else np.array([0.0])
+    C_imp = cm.implicit_damping_matrix() if cm.imp_c.size else np.zeros((cm.mass.size,) * 2)
+    for s in fracs:
+        w = cm.w_init.copy()
+        xin = np.zeros(max(n_in, 1))
+        for kind, idx, lo, hi in cm.table_coords:
+            if kind == B.END_DOF:
+                w[idx] = lo + s * (hi - lo)
+            elif kind == B.END_INPUT:
+                xin[idx] = lo + s * (hi - lo)
+        M, K, C = linearised_matrices(cm, w, xin, damping="max")
+        if cm.imp_c.size:   # central-velocity (implicit) dampers: no damping rule
+            C = C - C_imp
+        yield M, K, C, C_imp
+
+
 def stable_time_step(model, n_positions=101) -> StabilityLimit:
     """Largest time step allowed by the paper's rules, over the stroke.
 
@@ -74,24 +97,11 @@ def stable_time_step(model, n_positions=101) -> StabilityLimit:
     -------
     StabilityLimit
     """
-    from machdyn.models.modal import linearised_matrices
     cm = model.compile() if hasattr(model, "compile") else model
-    n_in = len(cm.model.inputs)
-    fracs = np.linspace(0.0, 1.0, n_positions) if cm.table_coords else np.array([0.0])
     om2 = 0.0
     rate = 0.0
     minv_sqrt = 1.0 / np.sqrt(cm.mass)
-    for s in fracs:
-        w = cm.w_init.copy()
-        xin = np.zeros(max(n_in, 1))
-        for kind, idx, lo, hi in cm.table_coords:
-            if kind == B.END_DOF:
-                w[idx] = lo + s * (hi - lo)
-            elif kind == B.END_INPUT:
-                xin[idx] = lo + s * (hi - lo)
-        M, K, C = linearised_matrices(cm, w, xin, damping="max")
-        if cm.imp_c.size:   # central-velocity (implicit) dampers: no damping rule
-            C = C - cm.implicit_damping_matrix()
+    for M, K, C, _ in _stroke_matrices(cm, n_positions):
         Ks = K * np.outer(minv_sqrt, minv_sqrt)
         Cs = C * np.outer(minv_sqrt, minv_sqrt)
         om2 = max(om2, float(linalg.eigvalsh(Ks)[-1]))
@@ -190,3 +200,90 @@ def exclusive_contacts_time_step(model, groups, n_positions=101) -> StabilityLim
     return StabilityLimit(float(min(dt_k, dt_c)), float(dt_k), float(dt_c),
                           max(x.omega_max_rad_s for x in lims),
                           max(x.damping_rate_max_1_s for x in lims))
+
+
+def scheme_spectral_radius(M, K, C_explicit, C_implicit, dt) -> float:
+    """Spectral radius of one step of the FD scheme on the linear system ``M, K, C``.
+
+    The kernel's step (:mod:`machdyn.integrators.fd_kernel`): ``M (w_{k+1} - 2 w_k +
+    w_{k-1}) / dt^2 = -K w_k - C_e v_k - C_i (w_{k+1} - w_{k-1}) / (2 dt)`` with the
+    backward-difference velocity ``v_k = (3 w_k - 4 w_{k-1} + w_{k-2}) / (2 dt)`` for the
+    explicit dampers ``C_e`` and the central one for the implicit dampers ``C_i``: a linear
+    map of ``(w_k, w_{k-1}, w_{k-2})``; the scheme is stable when its eigenvalues lie in
+    ``|z| <= 1`` (a free rigid-body coordinate gives ``z = 1``).
+
+    Parameters
+    ----------
+    M, K, C_explicit, C_implicit : numpy.ndarray
+        ``(n, n)`` mass [kg], stiffness [N/m], explicit and implicit damping [N s/m].
+    dt : float
+        Step [s].
+
+    Returns
+    -------
+    float
+        ``max |z|``.
+    """
+    n = M.shape[0]
+    A = M / dt ** 2 + C_implicit / (2.0 * dt)
+    B0 = 2.0 * M / dt ** 2 - K - 1.5 * C_explicit / dt
+    B1 = -M / dt ** 2 + 2.0 * C_explicit / dt + C_implicit / (2.0 * dt)
+    B2 = -0.5 * C_explicit / dt
+    T = np.zeros((3 * n, 3 * n))
+    T[:n] = np.linalg.solve(A, np.hstack([B0, B1, B2]))
+    T[n:2 * n, :n] = np.eye(n)
+    T[2 * n:, n:2 * n] = np.eye(n)
+    return float(np.max(np.abs(np.linalg.eigvals(T))))
+
+
+def scheme_time_step_limit(model, n_positions=101, rel_tol=1e-3, growth=1e-7) -> float:
+    """The largest step at which the linearised FD scheme is stable, over the stroke [s].
+
+    Not the paper's rules (:func:`stable_time_step`, which set the default step and are far
+    inside this limit: for one mode of damping ratio ``zeta`` this limit is
+    ``Omega dt = 2.0, 1.64, 1.13, 0.83`` at ``zeta = 0, 0.1, 0.3, 0.5`` with the damper
+    explicit, ``2.0`` at any ``zeta`` with it implicit) but the scheme's own: the smallest
+    over the stroke positions of :func:`stable_time_step` (gaps closed, damping at its
+    largest) of the largest ``dt`` with :func:`scheme_spectral_radius` ``<= 1 + growth``,
+    found by stepping up from the paper's limit and bisecting to ``rel_tol``. A measure of
+    how much room the rules leave; ``simulate`` still refuses a step above the rules.
+
+    Parameters
+    ----------
+    model : Model or CompiledModel
+    n_positions : int
+        Positions over the table ranges (as :func:`stable_time_step`).
+    rel_tol : float
+        Relative accuracy of the limit.
+    growth : float
+        Tolerance on ``|z| = 1`` (rigid-body coordinates, round-off).
+
+    Returns
+    -------
+    float
+        ``dt`` [s]; ``inf`` if stable up to 1e4 x the paper's limit.
+    """
+    cm = model.compile() if hasattr(model, "compile") else model
+    start = stable_time_step(cm, n_positions).dt_max_s
+    if not np.isfinite(start):
+        return float("inf")
+    mats = list(_stroke_matrices(cm, n_positions))
+
+    def stable(dt):
+        return all(scheme_spectral_radius(M, K, Ce, Ci, dt) <= 1.0 + growth for M, K, Ce, Ci in mats)
+
+    lo = start
+    if not stable(lo):
+        while not stable(lo):       # the rules are inside the limit for every tested mode
+            lo *= 0.5
+        hi = 2.0 * lo
+    else:
+        hi = lo * 1.25
+        while stable(hi):
+            lo, hi = hi, hi * 1.25
+            if hi > 1e4 * start:
+                return float("inf")
+    while hi - lo > rel_tol * lo:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if stable(mid) else (lo, mid)
+    return float(lo)
