@@ -94,3 +94,31 @@ def test_doe_point_at_the_single_flank_step_agrees_with_half_that_step():
         assert a[key] == pytest.approx(b[key], rel=2e-5), key
     assert a["omega2_std_deg_s"] == pytest.approx(b["omega2_std_deg_s"], rel=2e-3)
     assert a["max_separation_mm"] == pytest.approx(b["max_separation_mm"], rel=2e-3)
+
+
+def test_stiff_bushing_point_at_the_mesh_step_agrees_with_half_that_step():
+    # K = 1e7 N/mm: the bushing mode (2e10 N/m on the pinion shaft, damped implicitly) no
+    # longer sets the step (2.2 -> 6.6 us, 0.4 x the scheme's own limit at most)
+    from machdyn.studies.adams_gear import design_point
+    kw = dict(t_end_s=0.4, t_stable_s=0.3, implicit_damping=True, exclusive_flanks=True,
+              bushing_step="scheme")
+    a = design_point(1.0e10, 1.0e6, **kw)
+    b = design_point(1.0e10, 1.0e6, dt_s=a["dt_s"] / 2, **kw)
+    paper = design_point(1.0e10, 1.0e6, **dict(kw, bushing_step="paper"))
+    assert a["dt_s"] == pytest.approx(1 / (2000 * 76), rel=1e-12)
+    assert paper["dt_s"] == pytest.approx(1 / (2000 * 224), rel=1e-12)
+    for ref in (b, paper):
+        for key in ("omega2_rms_deg_s", "omega2_mean_deg_s"):
+            assert a[key] == pytest.approx(ref[key], rel=2e-5), key
+        assert a["omega2_std_deg_s"] == pytest.approx(ref["omega2_std_deg_s"], rel=2e-3)
+        assert a["max_separation_mm"] == pytest.approx(ref["max_separation_mm"], rel=2e-3)
+
+
+@pytest.mark.parametrize("kw", [dict(bushing_step="fast"),
+                                dict(bushing_step="scheme", implicit_damping=False),
+                                dict(bushing_step="scheme", exclusive_flanks=False)])
+def test_bushing_step_needs_a_known_rule_exclusive_flanks_and_implicit_dampers(kw):
+    from machdyn.studies.adams_gear import design_point
+    args = dict(t_end_s=0.01, t_stable_s=0.005, implicit_damping=True, exclusive_flanks=True)
+    with pytest.raises(MachdynInputError, match="bushing_step"):
+        design_point(1.0e10, 1.0e6, **{**args, **kw})

@@ -264,10 +264,12 @@ def scheme_time_step_limit(model, n_positions=101, rel_tol=1e-3, growth=1e-7) ->
         ``dt`` [s]; ``inf`` if stable up to 1e4 x the paper's limit.
     """
     cm = model.compile() if hasattr(model, "compile") else model
-    start = stable_time_step(cm, n_positions).dt_max_s
-    if not np.isfinite(start):
-        return float("inf")
     mats = list(_stroke_matrices(cm, n_positions))
+    minv_sqrt = 1.0 / np.sqrt(cm.mass)
+    om2 = max(float(linalg.eigvalsh(K * np.outer(minv_sqrt, minv_sqrt))[-1]) for _, K, _, _ in mats)
+    if not om2 > 0:
+        return float("inf")
+    start = STIFFNESS_RULE / np.sqrt(om2)     # the stiffness rule: where the search starts
 
     def stable(dt):
         return all(scheme_spectral_radius(M, K, Ce, Ci, dt) <= 1.0 + growth for M, K, Ce, Ci in mats)

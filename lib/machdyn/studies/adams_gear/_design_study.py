@@ -7,12 +7,14 @@ Used by ``params/sweeps/adams_gear_table1_ds.yaml`` through :mod:`machdyn.sweep`
 """
 from __future__ import annotations
 
+import dataclasses
 import functools
 import time
 
 import numpy as np
 
-from machdyn.integrators.stability import exclusive_contacts_time_step
+from machdyn.errors import MachdynInputError
+from machdyn.integrators.stability import exclusive_contacts_time_step, scheme_time_step_limit
 from machdyn.models import load_model, simulate
 from machdyn.paths import resolve
 
@@ -40,15 +42,35 @@ def _pitch_values() -> tuple:
     return float(v["rb1"]), float(v["rb2"]), float(v["p_b"])
 
 
+#: With ``bushing_step="scheme"``: the fraction of the scheme's own stability limit
+#: (:func:`machdyn.integrators.stability.scheme_time_step_limit`) that bounds the step's
+#: limit (the automatic step is then 0.8 of it: at most 0.4 x the scheme's limit).
+SCHEME_FRACTION = 0.5
+
+
 @functools.lru_cache(maxsize=64)
-def _flank_stability(model_file: str, K_n_per_m: float, C_ns_per_m: float | None):
+def _flank_stability(model_file: str, K_n_per_m: float, C_ns_per_m: float | None,
+                     bushing_step: str = "paper"):
     """:func:`exclusive_contacts_time_step` over :data:`FLANKS` of the bushing variant, once
     per process and (K, C); ``C_ns_per_m=None``: dampers implicit, which the limit does not
-    depend on (the damping rule leaves implicit dampers out), so the 7 C of a K share it."""
+    depend on (the damping rule leaves implicit dampers out), so the 7 C of a K share it.
+
+    ``bushing_step="scheme"`` (implicit dampers only): the paper's rules on the mesh with the
+    bushings' stiffness left out, bounded by :data:`SCHEME_FRACTION` of the scheme's own
+    limit of the full model with one flank (:func:`scheme_time_step_limit`)."""
     implicit = C_ns_per_m is None
     model = bushing_variant(_base_model(model_file), K_n_per_m, 1.0 if implicit else C_ns_per_m,
                             implicit_damping=implicit)
-    return exclusive_contacts_time_step(model, [FLANKS])
+    lim = exclusive_contacts_time_step(model, [FLANKS])
+    if bushing_step == "paper":
+        return lim
+    mesh = exclusive_contacts_time_step(bushing_variant(model, 0.0, 1.0, implicit_damping=True),
+                                        [FLANKS])
+    # a bound taken at half its value: 2 % and 26 stroke positions are ample
+    own = min(scheme_time_step_limit(model.without_element(f), n_positions=26, rel_tol=0.02)
+              for f in FLANKS)
+    dt_max = min(mesh.dt_max_s, SCHEME_FRACTION * own)
+    return dataclasses.replace(lim, dt_max_s=float(dt_max))
 
 
 def bushing_variant(model, K_n_per_m: float, C_ns_per_m: float, implicit_damping: bool = False):
@@ -83,7 +105,8 @@ def bushing_variant(model, K_n_per_m: float, C_ns_per_m: float, implicit_damping
 def design_point(K_n_per_m: float, C_ns_per_m: float, t_end_s: float = 5.0,
                  t_stable_s: float = 2.5, output_rate_hz: float = 2000.0,
                  model_file: str = GEAR_PAIR_MODEL, implicit_damping: bool = False,
-                 exclusive_flanks: bool = False, dt_s: float | None = None) -> dict:
+                 exclusive_flanks: bool = False, bushing_step: str = "paper",
+                 dt_s: float | None = None) -> dict:
     """One point of the design study / DOE: simulate and reduce to the table's quantities.
 
     Parameters
@@ -109,6 +132,15 @@ def design_point(K_n_per_m: float, C_ns_per_m: float, t_end_s: float = 5.0,
         step for K <= 1e5 N/mm (5.7 -> 11.4 us, set by the mesh contact; K = 1e6 N/mm:
         6.6 us, K = 1e7 N/mm: 2.2 us, set by the bushings). Convergence against half
         that step: ``benchmarks/README.md`` (adams-gear Table 2 DOE).
+    bushing_step : {"paper", "scheme"}
+        With ``exclusive_flanks`` and ``implicit_damping``: ``"scheme"`` sets the step's limit
+        by the paper's rules on the mesh alone (the bushings' stiffness left out: their modes
+        are damped implicitly, and central differences with a central-velocity damper are
+        stable to Omega dt = 2 at any damping), bounded by :data:`SCHEME_FRACTION` of the
+        scheme's own limit of the whole model (bushings included). At K = 1e7 N/mm the step
+        goes 2.2 -> 6.6 us, at 1e6 N/mm 6.6 -> 11.4 us; the softer rows keep 11.4 us.
+        Convergence against half the step: ``benchmarks/README.md``. ``"paper"``: the
+        paper's rules on the whole model.
     dt_s : float, optional
         Integration step [s] (default: automatic, 0.8 x the stability limit; a step above
         the limit is refused by :func:`machdyn.models.simulate`), e.g. half the automatic
@@ -125,10 +157,17 @@ def design_point(K_n_per_m: float, C_ns_per_m: float, t_end_s: float = 5.0,
     """
     model = bushing_variant(_base_model(str(model_file)), K_n_per_m, C_ns_per_m,
                             implicit_damping=bool(implicit_damping))
+    if bushing_step not in ("paper", "scheme") or (
+            bushing_step == "scheme" and not (exclusive_flanks and implicit_damping)):
+        raise MachdynInputError(f"bushing_step {bushing_step!r} with exclusive_flanks="
+                                f"{exclusive_flanks}, implicit_damping={implicit_damping}",
+                                field="bushing_step",
+                                fix="bushing_step is 'paper' or 'scheme'; 'scheme' needs "
+                                    "exclusive_flanks and implicit_damping true")
     lim = None
     if exclusive_flanks:
         lim = _flank_stability(str(model_file), float(K_n_per_m),
-                               None if implicit_damping else float(C_ns_per_m))
+                               None if implicit_damping else float(C_ns_per_m), bushing_step)
     t0 = time.perf_counter()
     res = simulate(model, float(t_end_s), output_rate_hz=float(output_rate_hz), stability=lim,
                    dt_s=None if dt_s is None else float(dt_s))
