@@ -3,7 +3,9 @@
 Orchestration only: a bushing edit of the gear-pair model (:func:`bushing_variant`, through the
 public ``Model`` API), one simulation, and the Table 1/2 quantity (the RMS of omega2 over the
 stabilised part) with what explains it (mean, fluctuation, centre separation, teeth lost).
-Used by ``params/sweeps/adams_gear_table1_ds.yaml`` through :mod:`machdyn.sweep`.
+Used by ``params/sweeps/adams_gear_table1_ds.yaml`` and ``adams_gear_table2_doe.yaml`` through
+:mod:`machdyn.sweep`; the DOE's step choices (``exclusive_flanks``, ``bushing_step``) and
+their convergence: ``benchmarks/README.md`` (adams-gear Table 2 DOE).
 """
 from __future__ import annotations
 
@@ -70,6 +72,7 @@ def _flank_stability(model_file: str, K_n_per_m: float, C_ns_per_m: float | None
     own = min(scheme_time_step_limit(model.without_element(f), n_positions=26, rel_tol=0.02)
               for f in FLANKS)
     dt_max = min(mesh.dt_max_s, SCHEME_FRACTION * own)
+    # only dt_max_s is replaced (what simulate's automatic step reads); the rule fields stay
     return dataclasses.replace(lim, dt_max_s=float(dt_max))
 
 
